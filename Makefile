@@ -1,0 +1,39 @@
+# sarnwalk: the two commands a new user needs are `make run` and `make test`.
+# Both install missing Debian packages, configure and build first.
+BUILD ?= build
+JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
+OUT   ?= runs
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build run test bench format clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The main job: see README.md.
+run: build
+	@bash tools/main-job.sh $(BUILD)/sarnwalk $(OUT)
+
+# Builds and runs the whole test suite; prints CTest's summary; non-zero on any failure.
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+bench: build
+	@for b in $(BUILD)/*_bench; do echo "== $$b"; $$b --benchmark_counters_tabular=true || exit 1; done
+
+format:
+	@find src tests bench -name '*.h' -o -name '*.cc' | xargs clang-format -i
+	@echo "formatted"
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,98 @@
+// sarnwalk: the command line. Thin: each subcommand parses, calls one library function, prints.
+#include <iostream>
+
+#include "sarnwalk/cli/commands.h"
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/io/files.h"
+#include "sarnwalk/version.h"
+
+namespace sarnwalk::cli {
+
+void AddConfigOptions(CLI::App* sub, ConfigArgs& args) {
+  sub->add_option("--config", args.file, "TOML config file (default: built-in defaults)");
+  sub->add_option("--set", args.sets, "override one parameter: section.key=value (repeatable)")
+      ->take_all();
+}
+
+void Emit(const std::string& text, const std::string& out) {
+  if (out.empty() || out == "-") {
+    std::cout << text << std::flush;
+  } else {
+    io::WriteFileAtomic(out, text);
+    std::cerr << "wrote " << out << "\n";
+  }
+}
+
+namespace {
+
+std::string ListSubcommands(const CLI::App& app) {
+  std::string s;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    s += (s.empty() ? "" : ", ") + sub->get_name();
+  }
+  return s;
+}
+
+std::string ListOptions(const CLI::App& app) {
+  std::string s;
+  for (const auto* opt : app.get_options()) {
+    if (opt->get_lnames().empty()) continue;
+    s += (s.empty() ? "" : ", ") + std::string("--") + opt->get_lnames().front();
+  }
+  return s;
+}
+
+}  // namespace
+}  // namespace sarnwalk::cli
+
+int main(int argc, char** argv) {
+  using namespace sarnwalk;
+  CLI::App app{"sarnwalk: AMOS II hexapod with CPG control and self-adaptive reservoir forward "
+               "models (Dasgupta et al. 2015)",
+               "sarnwalk"};
+  app.set_version_flag("--version", std::string("sarnwalk ") + kVersion);
+  app.require_subcommand(1);
+  cli::Context ctx;
+  cli::AddCpgCommand(app, ctx);
+
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->check_name(argv[1]);
+    }
+    if (!known) {
+      std::cerr << "sarnwalk: unknown subcommand '" << argv[1]
+                << "'; valid subcommands: " << cli::ListSubcommands(app) << "\n";
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sarnwalk: " << e.what() << "\n";
+    const CLI::App* where = &app;
+    for (const auto* sub : app.get_subcommands()) where = sub;
+    if (where == &app) {
+      std::cerr << "valid subcommands: " << cli::ListSubcommands(app) << "\n";
+    } else {
+      std::cerr << "valid options of '" << where->get_name() << "': " << cli::ListOptions(*where)
+                << "\n";
+    }
+    std::cerr << "run 'sarnwalk" << (where == &app ? "" : " " + where->get_name())
+              << " --help' for details\n";
+    return 2;
+  } catch (const UserError& e) {
+    std::cerr << "sarnwalk: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sarnwalk: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return ctx.exit_code;
+}

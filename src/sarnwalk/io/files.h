@@ -1,0 +1,28 @@
+#pragma once
+// Output files: written whole or not at all (a temporary file renamed into place), so a failed run
+// never leaves a half-written result behind.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sarnwalk::io {
+
+// writes `content` to `path` atomically (same-directory temporary + rename); creates parent
+// directories; throws UserError if the location cannot be written.
+void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
+
+// reads a whole file; throws UserError naming the path if it cannot be read.
+std::string ReadFile(const std::filesystem::path& path);
+
+// a table of numbers with named columns, rendered as CSV (header line, %.9g values).
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;  // rows x columns
+
+  std::string ToCsv() const;
+  // {"columns": [...], "rows": [[...], ...]}
+  std::string ToJson() const;
+};
+
+}  // namespace sarnwalk::io

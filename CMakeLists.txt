@@ -18,7 +18,8 @@ else()
 endif()
 option(SARNWALK_WERROR "treat warnings as errors" ${_werror_default})
 set(SARNWALK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-    -Woverloaded-virtual -Wnull-dereference)
+    -Woverloaded-virtual -Wnull-dereference
+    -Wno-missing-field-initializers)  # designated initializers of Spec leave defaults on purpose
 if(SARNWALK_WERROR)
   list(APPEND SARNWALK_WARNINGS -Werror)
 endif()

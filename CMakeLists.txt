@@ -19,7 +19,8 @@ endif()
 option(SARNWALK_WERROR "treat warnings as errors" ${_werror_default})
 set(SARNWALK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
     -Woverloaded-virtual -Wnull-dereference
-    -Wno-missing-field-initializers)  # designated initializers of Spec leave defaults on purpose
+    -Wno-missing-field-initializers  # designated initializers of Spec leave defaults on purpose
+    -Wno-restrict)                   # GCC 12 false positive on std::string concatenation (GCC PR 105329)
 if(SARNWALK_WERROR)
   list(APPEND SARNWALK_WARNINGS -Werror)
 endif()

@@ -55,8 +55,12 @@ TEST(Pcpg, RiseTimingOnTheCpg) {
       if (cs.o1 >= 0.85) ++above;
       if (y > prev) ++rising_ticks;
       // at the end of a rise the output is exactly +1, at the end of a fall exactly -1
-      if (s.sign == 1 && s.up == s.delta_up) EXPECT_DOUBLE_EQ(y, 1.0);
-      if (s.sign == -1 && s.down == s.delta_down) EXPECT_DOUBLE_EQ(y, -1.0);
+      if (s.sign == 1 && s.up == s.delta_up) {
+        EXPECT_DOUBLE_EQ(y, 1.0);
+      }
+      if (s.sign == -1 && s.down == s.delta_down) {
+        EXPECT_DOUBLE_EQ(y, -1.0);
+      }
     }
     prev = y;
   }

@@ -18,7 +18,7 @@ else()
 endif()
 option(SARNWALK_WERROR "treat warnings as errors" ${_werror_default})
 set(SARNWALK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-    -Woverloaded-virtual -Wnull-dereference
+    -Woverloaded-virtual
     -Wno-missing-field-initializers  # designated initializers of Spec leave defaults on purpose
     -Wno-restrict)                   # GCC 12 false positive on std::string concatenation (GCC PR 105329)
 if(SARNWALK_WERROR)

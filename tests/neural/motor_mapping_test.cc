@@ -39,6 +39,14 @@ TEST(MotorMapping, OffsetsShiftTheRangeAndCommandsAreClipped) {
   EXPECT_NEAR(cmd[kCR1], 45.0 / 75, kEps);  // other legs untouched
   EXPECT_NEAR(cmd[kFR1], -1.0, kEps);
   EXPECT_NEAR(cmd[kBJ], 0.3, kEps);
+  // the TC offset raises the forward limit only: 0 ... 50 + off deg for a front leg
+  adapt.tc_offset_deg[kL0] = 10.0;
+  pm.tc[kL0] = 0.91;
+  MapToMotors(pm, adapt, cmd);
+  EXPECT_NEAR(cmd[kTL0], 60.0 / 70, kEps);
+  pm.tc[kL0] = -0.91;
+  MapToMotors(pm, adapt, cmd);
+  EXPECT_NEAR(cmd[kTL0], 0.0, kEps);
   // out-of-range inputs and offsets are clipped to [-1, 1]
   pm.fti.fill(-1.5);
   adapt.ctr_offset_deg[kR1] = -200.0;

@@ -24,5 +24,6 @@ void AddConfigOptions(CLI::App* sub, ConfigArgs& args);
 void Emit(const std::string& text, const std::string& out);
 
 void AddCpgCommand(CLI::App& app, Context& ctx);
+void AddReservoirBenchCommand(CLI::App& app, Context& ctx);
 
 }  // namespace sarnwalk::cli

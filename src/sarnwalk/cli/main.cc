@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::Context ctx;
   cli::AddCpgCommand(app, ctx);
+  cli::AddReservoirBenchCommand(app, ctx);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

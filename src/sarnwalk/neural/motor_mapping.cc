@@ -4,8 +4,9 @@
 
 namespace sarnwalk::neural {
 
-double MapJoint(const JointMap& map, double m, double offset_deg) {
-  const double deg = (m - map.m_min) / (map.m_max - map.m_min) * (map.deg_max - map.deg_min) +
+double MapJoint(const JointMap& map, double m, double offset_deg, double upper_offset_deg) {
+  const double deg = (m - map.m_min) / (map.m_max - map.m_min) *
+                         (map.deg_max + upper_offset_deg - map.deg_min) +
                      map.deg_min + offset_deg;
   return std::clamp((deg - map.deg_at_zero) / map.deg_per_cmd, -1.0, 1.0);
 }
@@ -21,7 +22,7 @@ const JointMap& TcMap(Leg leg) {
 void MapToMotors(const Premotor& premotor, const LegAdaptation& adaptation, MotorCommand& out) {
   for (int i = 0; i < kNumLegs; ++i) {
     const Leg leg = static_cast<Leg>(i);
-    out[TcMotor(leg)] = MapJoint(TcMap(leg), premotor.tc[i], 0.0);
+    out[TcMotor(leg)] = MapJoint(TcMap(leg), premotor.tc[i], 0.0, adaptation.tc_offset_deg[i]);
     // CTr: the offset lowers the range (45 - off ... 75 - off).
     out[CtrMotor(leg)] = MapJoint(kCtrMap, premotor.ctr[i], -adaptation.ctr_offset_deg[i]);
     out[FtiMotor(leg)] = MapJoint(kFtiMap, premotor.fti[i], adaptation.fti_offset_deg[i]);

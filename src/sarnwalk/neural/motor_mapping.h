@@ -15,7 +15,9 @@
 //   BJ         given directly as a normalized command (-0.05 = -2.25 deg, the normal position)
 //
 // off_C and off_F are the searching offsets of a later stage (reflexes): + pushes the leg down and
-// extends the tibia. They are zero for plain CPG walking.
+// extends the tibia. off_T (gap crossing) raises the forward limit of the TC range,
+// 0 ... (50 + off_T) deg for a front leg, so the leg reaches further forward. All are zero for plain
+// CPG walking.
 #include <array>
 
 #include "sarnwalk/common/amos2.h"
@@ -47,13 +49,15 @@ struct Premotor {
 
 // what the reflexes feed into the motor mapping (zero offsets = plain CPG walking).
 struct LegAdaptation {
+  std::array<double, kNumLegs> tc_offset_deg{};   // deg; + raises the forward limit of the TC range
   std::array<double, kNumLegs> ctr_offset_deg{};  // deg; + pushes the leg down (searching)
   std::array<double, kNumLegs> fti_offset_deg{};  // deg; + extends the tibia (searching)
   double backbone = kBackboneNormal;              // normalized BJ command
 };
 
-// the command of one joint for premotor value m with the walking range shifted by offset_deg.
-double MapJoint(const JointMap& map, double m, double offset_deg);
+// the command of one joint for premotor value m with the walking range shifted by offset_deg
+// (both limits) and its upper limit moved by a further upper_offset_deg.
+double MapJoint(const JointMap& map, double m, double offset_deg, double upper_offset_deg = 0.0);
 
 // the TC map of a leg (front, middle or hind).
 const JointMap& TcMap(Leg leg);

@@ -1,0 +1,74 @@
+#include "sarnwalk/forward_model/sarn_forward_model.h"
+
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "sarnwalk/common/error.h"
+
+namespace sarnwalk::forward_model {
+namespace {
+
+reservoir::SarnParams Seeded(reservoir::SarnParams p, std::uint64_t seed) {
+  p.reservoir.seed = seed;
+  return p;
+}
+
+}  // namespace
+
+SarnForwardModel::SarnForwardModel(const SarnModelParams& params, std::uint64_t seed)
+    : params_(params), sarn_(Seeded(params.sarn, seed)) {
+  if (params_.sarn.outputs != kNumGaitSlots || params_.sarn.reservoir.inputs != 1) {
+    throw UserError("the SARN forward model needs 1 input and " + std::to_string(kNumGaitSlots) +
+                    " outputs, got " + std::to_string(params_.sarn.reservoir.inputs) + " and " +
+                    std::to_string(params_.sarn.outputs));
+  }
+  stored_ = Eigen::MatrixXd::Constant(sarn_.reservoir.units(), kNumGaitSlots,
+                                      std::numeric_limits<double>::quiet_NaN());
+  target_ = Eigen::VectorXd::Zero(kNumGaitSlots);
+}
+
+SarnForwardModel::SarnForwardModel(const SarnModelParams& params, reservoir::Sarn sarn,
+                                   Eigen::MatrixXd stored)
+    : params_(params), sarn_(std::move(sarn)), stored_(std::move(stored)) {
+  if (stored_.rows() != sarn_.reservoir.units() || stored_.cols() != kNumGaitSlots) {
+    throw UserError("stored gait weights must be " + std::to_string(sarn_.reservoir.units()) + " x " +
+                    std::to_string(kNumGaitSlots));
+  }
+  target_ = Eigen::VectorXd::Zero(kNumGaitSlots);
+}
+
+void SarnForwardModel::Prepare(const Eigen::VectorXd& efference_series) {
+  if (!params_.pretrain.ip && !params_.pretrain.timescale) return;
+  report_ = reservoir::Pretrain(params_.pretrain, efference_series, sarn_.reservoir);
+}
+
+void SarnForwardModel::SelectGait(int slot) {
+  assert(slot >= 0 && slot < kNumGaitSlots);
+  slot_ = slot;
+}
+
+double SarnForwardModel::Predict(double efference) {
+  const Eigen::VectorXd& r = sarn_.reservoir.Step(efference);
+  if (!std::isnan(stored_(0, slot_))) return stored_.col(slot_).dot(r);
+  return sarn_.readout.weights().col(slot_).dot(r);
+}
+
+double SarnForwardModel::Train(double efference, double actual_contact) {
+  target_.setZero();
+  target_[slot_] = actual_contact;
+  const Eigen::VectorXd& e = sarn_.Train(efference, target_);
+  return e[slot_] + actual_contact;  // a-priori prediction
+}
+
+void SarnForwardModel::StoreGait() { stored_.col(slot_) = sarn_.readout.weights().col(slot_); }
+
+double SarnForwardModel::WeightNorm(int slot) const {
+  return sarn_.readout.weights().col(slot).norm();
+}
+
+std::string SarnForwardModel::failure() const {
+  return sarn_.readout.diverged() ? std::string("RLS diverged: ") + sarn_.readout.reason() : "";
+}
+
+}  // namespace sarnwalk::forward_model

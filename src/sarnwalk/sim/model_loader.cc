@@ -1,0 +1,69 @@
+#include "sarnwalk/sim/model_loader.h"
+
+#include <cstring>
+#include <memory>
+#include <mutex>
+
+#include <mujoco/mujoco.h>
+
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/sim/mujoco_messages.h"
+
+namespace sarnwalk::sim {
+namespace {
+
+void ReplaceMarker(std::string& xml, std::string_view marker, const std::string& content) {
+  const auto at = xml.find(marker);
+  if (at == std::string::npos) {
+    throw UserError("robot model: expected the marker comment " + std::string(marker) +
+                    " (see models/amos2.xml), not found");
+  }
+  xml.replace(at, marker.size(), content);
+}
+
+std::mutex compile_mutex;
+
+}  // namespace
+
+std::string ComposeModelXml(const std::string& robot_xml, const CourseWorld& world) {
+  std::string xml = robot_xml;
+  ReplaceMarker(xml, kCourseAssetMarker, world.asset_xml);
+  ReplaceMarker(xml, kCourseWorldbodyMarker, world.worldbody_xml);
+  return xml;
+}
+
+mjModel* LoadModelXml(const std::string& xml, std::string* warning) {
+  InstallMujocoHandlers();
+  constexpr char kName[] = "sarnwalk_model.xml";
+  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
+    throw UserError("MuJoCo: cannot create the in-memory model file");
+  }
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), kName)], xml.data(), xml.size());
+
+  char error[1024] = "";
+  mjModel* model = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(compile_mutex);
+    try {
+      model = mj_loadXML(kName, vfs.get(), error, sizeof error);
+    } catch (const MujocoError& e) {
+      mj_deleteVFS(vfs.get());
+      throw UserError(std::string("MuJoCo error while compiling the model: ") + e.what());
+    }
+  }
+  mj_deleteVFS(vfs.get());
+  if (model == nullptr) throw UserError(std::string("MuJoCo could not compile the model: ") + error);
+  if (error[0] != '\0') {  // a compiler warning
+    if (warning != nullptr) {
+      *warning = error;
+    } else {
+      mj_deleteModel(model);
+      throw UserError(std::string("MuJoCo compiler warning: ") + error);
+    }
+  }
+  return model;
+}
+
+}  // namespace sarnwalk::sim

@@ -1,0 +1,238 @@
+#include "sarnwalk/sim/render.h"
+
+#include <GL/osmesa.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+
+#include <lodepng.h>
+
+#include "sarnwalk/common/error.h"
+
+namespace sarnwalk::sim {
+namespace {
+
+// OSMesa context with its (unused) default framebuffer; MuJoCo renders into its own FBO.
+class GlContext {
+ public:
+  GlContext(int width, int height) : buffer_(static_cast<size_t>(width) * height * 4) {
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    if (context_ == nullptr) throw UserError("rendering: OSMesaCreateContextExt failed");
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+      OSMesaDestroyContext(context_);
+      throw UserError("rendering: OSMesaMakeCurrent failed");
+    }
+  }
+  ~GlContext() { OSMesaDestroyContext(context_); }
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+ private:
+  std::vector<unsigned char> buffer_;
+  OSMesaContext context_ = nullptr;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  Impl(const mjModel* m, int width, int height) : gl(width, height), model(m) {
+    mjv_defaultScene(&scene);
+    mjr_defaultContext(&context);
+    mjv_defaultOption(&option);
+    mjv_defaultCamera(&camera);
+  }
+  ~Impl() {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+  }
+  GlContext gl;  // first member: created first, destroyed last
+  const mjModel* model;
+  mjvScene scene;
+  mjrContext context;
+  mjvOption option;
+  mjvCamera camera;
+  std::vector<std::uint8_t> raw, rgb;
+};
+
+Renderer::Renderer(const mjModel* model, int width, int height, const RenderOptions& options)
+    : width_(width), height_(height) {
+  if (width <= 0 || height <= 0 || width > model->vis.global.offwidth ||
+      height > model->vis.global.offheight) {
+    throw UserError("rendering: image size must be within the model's offscreen buffer " +
+                    std::to_string(model->vis.global.offwidth) + "x" +
+                    std::to_string(model->vis.global.offheight) + ", got " +
+                    std::to_string(width) + "x" + std::to_string(height));
+  }
+  impl_ = std::make_unique<Impl>(model, width, height);
+  mjv_makeScene(model, &impl_->scene, 4000);
+  mjr_makeContext(model, &impl_->context, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &impl_->context);
+  if (impl_->context.currentBuffer != mjFB_OFFSCREEN) {
+    throw UserError("rendering: MuJoCo's offscreen framebuffer is not available");
+  }
+  impl_->scene.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
+  impl_->scene.flags[mjRND_REFLECTION] = 0;
+  impl_->option.flags[mjVIS_RANGEFINDER] = options.show_rays ? 1 : 0;
+  impl_->option.flags[mjVIS_CONTACTFORCE] = options.show_contacts ? 1 : 0;
+  impl_->option.sitegroup[3] = options.show_sites ? 1 : 0;
+  impl_->raw.resize(static_cast<size_t>(width) * height * 3);
+  impl_->rgb.resize(impl_->raw.size());
+}
+
+Renderer::~Renderer() = default;
+
+const std::vector<std::uint8_t>& Renderer::Render(const mjData* data, int track_body,
+                                                  const CameraView& view,
+                                                  const std::string& overlay) {
+  Impl& r = *impl_;
+  mjvCamera& cam = r.camera;
+  cam.type = mjCAMERA_FREE;  // a free camera re-aimed at the body each frame: exact tracking
+  for (int i = 0; i < 3; ++i) cam.lookat[i] = data->xpos[3 * track_body + i];
+  cam.lookat[2] += view.lookat_z;
+  cam.distance = view.distance;
+  cam.azimuth = view.azimuth;
+  cam.elevation = view.elevation;
+  // mjv_updateScene only reads the state; its signature takes a mutable mjData.
+  mjv_updateScene(r.model, const_cast<mjData*>(data), &r.option, nullptr, &cam, mjCAT_ALL,
+                  &r.scene);
+  const mjrRect viewport{0, 0, width_, height_};
+  mjr_render(viewport, &r.scene, &r.context);
+  if (!overlay.empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.c_str(), nullptr, &r.context);
+  }
+  mjr_readPixels(r.raw.data(), nullptr, viewport, &r.context);
+  const size_t row = static_cast<size_t>(width_) * 3;
+  for (int y = 0; y < height_; ++y) {
+    std::memcpy(r.rgb.data() + y * row, r.raw.data() + (height_ - 1 - y) * row, row);
+  }
+  return r.rgb;
+}
+
+void WritePng(const std::filesystem::path& path, const std::vector<std::uint8_t>& rgb, int width,
+              int height) {
+  if (rgb.size() != static_cast<size_t>(width) * height * 3) {
+    throw UserError("WritePng: expected " + std::to_string(width * height * 3) + " bytes, got " +
+                    std::to_string(rgb.size()));
+  }
+  std::vector<unsigned char> png;
+  const unsigned error = lodepng::encode(png, rgb.data(), width, height, LCT_RGB, 8);
+  if (error != 0) throw UserError(std::string("PNG encoding failed: ") + lodepng_error_text(error));
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  const std::filesystem::path temp = path.string() + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+    if (!out) {
+      std::filesystem::remove(temp, ec);
+      throw UserError("cannot write " + path.string());
+    }
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw UserError("cannot write " + path.string());
+  }
+}
+
+VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, double fps)
+    : path_(path), temp_path_(path.string() + ".tmp"), width_(width), height_(height) {
+  // a write to a dead ffmpeg must fail with EPIPE, not kill the process (process-wide setting)
+  static std::once_flag once;
+  std::call_once(once, [] { signal(SIGPIPE, SIG_IGN); });
+  std::error_code ec;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
+  int fds[2];
+  if (pipe(fds) != 0) throw UserError("video: cannot create a pipe");
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", fps);
+  const std::string temp = temp_path_.string();
+  std::vector<const char*> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo",
+                                   "-pix_fmt", "rgb24", "-s", size.c_str(), "-r", rate, "-i", "-",
+                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4",
+                                   temp.c_str(), nullptr};
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    throw UserError("video: cannot start ffmpeg (fork failed)");
+  }
+  if (pid == 0) {
+    dup2(fds[0], STDIN_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    execvp("ffmpeg", const_cast<char* const*>(args.data()));
+    _exit(127);
+  }
+  close(fds[0]);
+  pipe_fd_ = fds[1];
+  pid_ = pid;
+}
+
+VideoWriter::~VideoWriter() {
+  if (pid_ >= 0) Abandon();
+}
+
+void VideoWriter::Abandon() {
+  if (pipe_fd_ >= 0) close(pipe_fd_);
+  pipe_fd_ = -1;
+  if (pid_ >= 0) {
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
+  std::error_code ec;
+  std::filesystem::remove(temp_path_, ec);
+}
+
+void VideoWriter::AddFrame(const std::vector<std::uint8_t>& rgb) {
+  if (pipe_fd_ < 0) throw UserError("video: AddFrame after Finish");
+  if (rgb.size() != static_cast<size_t>(width_) * height_ * 3) {
+    throw UserError("video: frame of " + std::to_string(rgb.size()) + " bytes, expected " +
+                    std::to_string(width_ * height_ * 3));
+  }
+  size_t done = 0;
+  while (done < rgb.size()) {
+    const ssize_t n = write(pipe_fd_, rgb.data() + done, rgb.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      Abandon();
+      throw UserError("video: ffmpeg stopped accepting frames for " + path_.string());
+    }
+    done += static_cast<size_t>(n);
+  }
+  ++frames_;
+}
+
+void VideoWriter::Finish() {
+  if (pid_ < 0) throw UserError("video: Finish called twice");
+  close(pipe_fd_);
+  pipe_fd_ = -1;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  std::error_code ec;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || frames_ == 0) {
+    std::filesystem::remove(temp_path_, ec);
+    throw UserError("video: ffmpeg failed writing " + path_.string() +
+                    (WIFEXITED(status) && WEXITSTATUS(status) == 127 ? " (ffmpeg not found)" : ""));
+  }
+  std::filesystem::rename(temp_path_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(temp_path_, ec);
+    throw UserError("video: cannot move the video into place at " + path_.string());
+  }
+}
+
+}  // namespace sarnwalk::sim

@@ -1,0 +1,135 @@
+#pragma once
+// The stepping loop around MuJoCo: one Step() per control tick takes a MotorCommand, runs the servo
+// model and the physics substeps, and returns the SensorFrame (common/amos2.h). MuJoCo objects live
+// in unique_ptrs with mj_delete* deleters (STYLE.md item 7); MuJoCo's warnings are captured in code
+// and counted (never a MUJOCO_LOG.TXT in the working directory); NaN or instability ends the trial
+// with a status and a reason (STYLE.md item 6c).
+//
+// One tick (control_period T, substeps n, physics step dt = T / n):
+//   for each of the n substeps: mj_step1 (positions, velocities, contacts, sensors), read the raw
+//   sensors, servo torques (servo.h) toward the command's joint targets (joints.h), mj_step2.
+// Sensor mapping (documented choices):
+//   joint_angle    from qpos at the end of the tick, normalized like the command (joints.h).
+//   foot_contact   touch force F of the foot site (N), mapped to min(1, F / (contact_full_load m g))
+//                  with m g = 65.7 N the robot's weight; the maximum over the tick's substeps
+//                  (lpzrobots latches the extreme per control step). With the default 1/6, a foot
+//                  reads ~1 when standing on six legs and clips to 1 in tripod stance.
+//   front_range,   rangefinder distance d (m) -> (range - d) / range in [0, 1]; "no hit" (-1) and
+//   leg_ir         d >= range -> 0. The maximum over the tick (= the nearest distance), like
+//                  lpzrobots' ray sensors. Ranges: 0.40 m (front), 0.05 m (leg IR; reference 0.013).
+//   body_rpy       roll (+ = left side up), pitch (+ = nose up), yaw (+ = turning left) of the rear
+//                  body, from its quaternion (Z-Y-X Euler angles), at the end of the tick.
+//   body_position  rear-body centre (m, world) at the end of the tick.
+// Instability: NaN/inf in qpos/qvel/qacc, |qvel| > max_velocity, a MuJoCo warning (bad qacc, buffer
+// overflow, ...) or a MuJoCo error -> status kUnstable with a reason; Step() is then a no-op that
+// returns the last frame. Runs are deterministic: the same inputs give bit-identical frames.
+#include <array>
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "sarnwalk/common/amos2.h"
+#include "sarnwalk/sim/mujoco_messages.h"
+#include "sarnwalk/sim/world.h"
+
+namespace sarnwalk::sim {
+
+struct SimParams {
+  double control_period = 0.0372;  // s per control tick (the controller's update period)
+  int substeps = 8;                // physics steps per control tick (timestep = period / substeps)
+  double contact_full_load = 1.0 / 6.0;  // fraction of the robot's weight that reads foot_contact 1
+  double settle_time = 0.5;        // s of standing before the trial starts (Reset)
+  double max_velocity = 200.0;     // m/s or rad/s: any |qvel| above it is a blow-up
+
+  template <class V>
+  void Visit(V& v) {
+    v("control_period", control_period, {.unit = "s", .lo = 0.001, .hi = 1.0,
+                                         .doc = "time per control tick"});
+    v("substeps", substeps, {.unit = "", .lo = 1, .hi = 200, .doc = "physics steps per control tick"});
+    v("contact_full_load", contact_full_load,
+      {.unit = "", .lo = 0.0, .hi = 1.0, .lo_open = true, .doc = "share of the robot weight read as contact 1"});
+    v("settle_time", settle_time, {.unit = "s", .lo = 0.0, .hi = 10.0,
+                                   .doc = "standing time before a trial starts"});
+    v("max_velocity", max_velocity, {.unit = "m/s|rad/s", .lo = 1.0, .hi = 1e6,
+                                     .doc = "joint or body speed treated as a blow-up"});
+  }
+};
+
+enum class SimStatus : int { kOk, kUnstable, kCount };  // kUnstable: NaN, MuJoCo error or blow-up
+
+struct MjModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
+struct MjDataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
+using UniqueMjModel = std::unique_ptr<mjModel, MjModelDeleter>;
+using UniqueMjData = std::unique_ptr<mjData, MjDataDeleter>;
+
+inline constexpr double kFrontRange = 0.40;  // m, front "ultrasonic" sensor range
+inline constexpr double kLegIrRange = 0.05;  // m, leg IR sensor range (reference: 0.0129)
+
+class Simulation {
+ public:
+  // compiles models/amos2.xml (read by the caller and passed as text) with the course world;
+  // throws UserError with MuJoCo's message if the XML does not compile (or the compiler warns),
+  // or if params are out of range. Calls Reset().
+  Simulation(const std::string& robot_xml, const CourseWorld& world, const SimParams& params = {});
+
+  // puts the robot at the start pose in a standing posture (StandingCommand(), joints.h), lets it
+  // settle for settle_time on the ground, then sets time to 0; returns the first sensor frame.
+  const SensorFrame& Reset();
+  // one control tick: servos toward `command` (each value clipped to [-1, 1]) for `substeps`
+  // physics steps; returns the sensors at the end of the tick (contacts and ranges as the
+  // extreme over the tick).
+  const SensorFrame& Step(const MotorCommand& command);
+
+  SimStatus status() const { return status_; }
+  const std::string& status_reason() const { return status_reason_; }
+  int warning_count() const { return sink_.warnings; }
+  double time() const;
+  const SensorFrame& sensors() const { return frame_; }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const CourseWorld& world() const { return world_; }
+  const SimParams& params() const { return params_; }
+  // the composed MJCF (robot + course) that was compiled.
+  const std::string& model_xml() const { return model_xml_; }
+  // the last command applied (clipped), normalized.
+  const MotorCommand& command() const { return command_; }
+  // physics step, s.
+  double timestep() const;
+  // ids in the compiled model, for tests and rendering.
+  int rear_body_id() const { return rear_body_; }
+  int front_body_id() const { return front_body_; }
+  int foot_body_id(Leg leg) const { return foot_body_[leg]; }
+  int joint_id(Motor motor) const { return joint_[motor]; }
+  // the raw touch force of each foot (N) at the last substep.
+  double foot_force(Leg leg) const;
+
+ private:
+  void Substep(const MotorCommand& command, SensorFrame& frame);
+  bool CheckState();                 // false (and status set) if the state blew up
+  void MarkUnstable(std::string reason);
+  void FillEndOfTick(SensorFrame& frame) const;
+  void PlaceStanding();
+
+  SimParams params_;
+  CourseWorld world_;
+  std::string model_xml_;
+  UniqueMjModel model_;
+  UniqueMjData data_;
+  SensorFrame frame_;
+  MotorCommand command_{};
+  SimStatus status_ = SimStatus::kOk;
+  std::string status_reason_;
+  MessageSink sink_;
+  int checked_warnings_ = 0;  // warnings already turned into a status
+  double weight_ = 0.0;  // N, total robot weight m g
+
+  // indices into the compiled model
+  int rear_body_ = -1, front_body_ = -1;
+  int root_qpos_ = -1, root_dof_ = -1;                 // freejoint addresses
+  std::array<int, kNumMotors> joint_{}, qpos_{}, dof_{}, actuator_{};
+  std::array<int, kNumLegs> foot_body_{}, foot_geom_{}, touch_adr_{}, ir_adr_{};
+  std::array<int, 2> us_adr_{};
+};
+
+}  // namespace sarnwalk::sim

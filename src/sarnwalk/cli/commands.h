@@ -24,6 +24,9 @@ void AddConfigOptions(CLI::App* sub, ConfigArgs& args);
 void Emit(const std::string& text, const std::string& out);
 
 void AddCpgCommand(CLI::App& app, Context& ctx);
+void AddCoursesCommand(CLI::App& app, Context& ctx);
+void AddRunCommand(CLI::App& app, Context& ctx);
 void AddReservoirBenchCommand(CLI::App& app, Context& ctx);
+void AddTrainCommand(CLI::App& app, Context& ctx);
 
 }  // namespace sarnwalk::cli

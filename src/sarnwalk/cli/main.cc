@@ -54,7 +54,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::Context ctx;
   cli::AddCpgCommand(app, ctx);
+  cli::AddCoursesCommand(app, ctx);
+  cli::AddRunCommand(app, ctx);
   cli::AddReservoirBenchCommand(app, ctx);
+  cli::AddTrainCommand(app, ctx);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

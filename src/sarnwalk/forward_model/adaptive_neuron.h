@@ -65,6 +65,8 @@ class AdaptiveNeuronModel final : public ForwardModel {
     double e_bar = 0;        // low-passed reflex error
   };
   const Weights& weights(int slot) const { return slots_[slot]; }
+  // restores a slot (from a saved file).
+  void SetWeights(int slot, const Weights& w) { slots_[slot] = w; }
 
  private:
   double Forward(double efference);

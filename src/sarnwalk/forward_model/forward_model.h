@@ -14,12 +14,15 @@
 //
 // Models are made by name from one registry (STYLE.md item 11): "sarn" (the reservoir forward
 // model, sarn_forward_model.h) and "adaptive-neuron" (the baseline, adaptive_neuron.h).
+#include <array>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
+
+#include "sarnwalk/common/amos2.h"
 
 namespace sarnwalk::forward_model {
 
@@ -51,5 +54,8 @@ class ForwardModel {
   // a numerical failure (diverged learning); "" when fine.
   virtual std::string failure() const = 0;
 };
+
+// the forward models of the six legs, in the order R0, R1, R2, L0, L1, L2.
+using LegModels = std::array<std::unique_ptr<ForwardModel>, kNumLegs>;
 
 }  // namespace sarnwalk::forward_model

@@ -25,10 +25,11 @@ namespace sarnwalk::forward_model {
 //   - input scaling 2 (W^in ~ U[-2, 2]) instead of U[-0.1, 0.1], spectral radius of g W^rec scaled to 0.95 instead of
 //     the literal variance g^2 / sqrt(p_c N) (radius ~1.4 at N = 30): the weak input drives the
 //     reservoir too little to carry the timing (MSE 0.21 with the literal values);
-//   - tau_init 5 steps, tau_max 100: a stance is a long constant input (m_C = -1 for ~85 % of a
+//   - tau_init 5 steps, tau_max 20: a stance is a long constant input (m_C = -1 for ~85 % of a
 //     period), so predicting a contact change within it needs memory; on the simulated training walk
 //     (experiment/training.h, IP + tau pre-training) the mean MSE over legs and gaits is 0.029 with
-//     tau_init 5 against 0.041 with 2 and 0.041 with 10.
+//     tau_init 5 against 0.041 with 2 and 0.041 with 10; tau_max 20 gives the same (0.027) as
+//     100 (0.029) and forgets a corrupted input faster (experiment/robustness.h).
 inline reservoir::SarnParams DefaultForwardModelSarn() {
   reservoir::SarnParams p;
   p.reservoir.units = 30;
@@ -37,7 +38,7 @@ inline reservoir::SarnParams DefaultForwardModelSarn() {
   p.reservoir.input_scaling = 2.0;
   p.reservoir.tau_init = 5.0;
   p.reservoir.tau_min = 1.0;
-  p.reservoir.tau_max = 100.0;
+  p.reservoir.tau_max = 20.0;
   p.rls.forgetting = 0.999;
   p.outputs = 3;
   return p;

@@ -8,30 +8,13 @@
 #include <vector>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/serial.h"
 
 namespace sarnwalk::reservoir {
 namespace {
 
-std::uint64_t Fnv1a(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-void AppendDouble(std::string& out, double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::hex);
-  out.append(buf, res.ptr);
-}
-
-std::string HexU64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
+std::uint64_t Fnv1a(std::string_view s) { return Fnv1a64(s); }
+void AppendDouble(std::string& out, double v) { AppendHexDouble(out, v); }
 
 // writes "param <path> <value>" lines from a Visit list.
 struct ParamWriter {

@@ -1,0 +1,145 @@
+// `sarnwalk run COURSE`: one trial of a controller on a course; prints the summary, optionally
+// writes the time series and summary into a folder, a video and snapshots.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "sarnwalk/cli/commands.h"
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/control/controller.h"
+#include "sarnwalk/experiment/recording.h"
+#include "sarnwalk/experiment/trial.h"
+#include "sarnwalk/io/config.h"
+#include "sarnwalk/io/files.h"
+#include "sarnwalk/neural/gaits.h"
+#include "sarnwalk/sim/course.h"
+
+namespace sarnwalk::cli {
+namespace {
+
+struct RunArgs {
+  std::string course;
+  std::string controller = "open-loop";
+  std::string gait = "tetrapod";
+  double duration = 20.0;
+  std::vector<std::string> params;
+  std::uint64_t seed = 1;
+  std::string out;
+  std::string format = "json";
+  std::string video;
+  std::string snapshots;
+  std::string snapshot_times;
+  double snapshot_every = 0.0;
+  int width = 640, height = 480;
+  std::string view = "three-quarter";
+  std::string model = "models/amos2.xml";
+  ConfigArgs config;
+};
+
+std::string SummaryText(const std::string& json_text) {
+  const auto j = nlohmann::json::parse(json_text);
+  std::string out;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "course_params") continue;
+    out += key + std::string(key.size() < 20 ? 20 - key.size() : 1, ' ') +
+           (value.is_string() ? value.get<std::string>() : value.dump()) + "\n";
+  }
+  return out;
+}
+
+void Run(const RunArgs& args, Context& ctx) {
+  experiment::TrialParams p;
+  io::Configure(p, args.config.file, args.config.sets);
+  p.course = args.course;
+  p.course_params = args.params;
+  p.controller = args.controller;
+  p.gait = args.gait;
+  p.duration = args.duration;
+  p.seed = args.seed;
+  p.record_series = !args.out.empty();
+  experiment::ValidateTrial(p);  // bad input fails here, before anything is written
+  const std::string robot_xml = experiment::ReadRobotModel(args.model);
+
+  experiment::RecordingParams rec;
+  rec.video = args.video;
+  rec.snapshot_dir = args.snapshots;
+  if (!args.snapshot_times.empty())
+    rec.snapshot_times = experiment::ParseTimes(args.snapshot_times);
+  rec.snapshot_every = args.snapshot_every;
+  rec.width = args.width;
+  rec.height = args.height;
+  rec.view = args.view == "side"    ? sim::kSideView
+             : args.view == "front" ? sim::kFrontView
+                                    : sim::kThreeQuarterView;
+  rec.label = p.course + " / " + p.controller + " / " + p.gait;
+  experiment::TrialRecorder recorder(rec);
+
+  experiment::TrialHooks hooks;
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  if (tty) {
+    hooks.progress = [](double t, double duration) {
+      std::fprintf(stderr, "\r  %6.1f / %.1f s simulated", t, duration);
+      std::fflush(stderr);
+    };
+  }
+  if (recorder.active())
+    hooks.on_tick = [&recorder](const sim::Simulation& s) { recorder.OnTick(s); };
+  const experiment::TrialResult result = experiment::RunTrial(p, robot_xml, hooks);
+  if (tty) std::fprintf(stderr, "\n");
+  for (const auto& path : recorder.Finish()) std::cerr << "wrote " << path.string() << "\n";
+
+  const std::string summary = experiment::SummaryJson(p, result);
+  if (!args.out.empty()) {
+    const std::filesystem::path dir(args.out);
+    io::WriteFileAtomic(dir / "series.csv", result.series.ToCsv());
+    io::WriteFileAtomic(dir / "summary.json", summary);
+    std::cerr << "wrote " << (dir / "series.csv").string() << ", "
+              << (dir / "summary.json").string() << "\n";
+  }
+  Emit(args.format == "json" ? summary : SummaryText(summary), "");
+  ctx.exit_code = 0;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, Context& ctx) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "run",
+      "run one trial: a controller walks the robot over a course; prints a JSON summary "
+      "(success, traverse_time_s, distance_m, fell, mean_speed_m_s, warnings, ...)");
+  sub->add_option("course", args->course,
+                  "course: " + sim::CourseNames() + " (parameters: sarnwalk courses)")
+      ->required();
+  sub->add_option("--controller", args->controller, "controller: " + control::ControllerNames())
+      ->capture_default_str();
+  sub->add_option("--gait", args->gait, "gait: " + neural::GaitNames())->capture_default_str();
+  sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
+      ->capture_default_str();
+  sub->add_option("--param", args->params, "course parameter name=value (repeatable)")->take_all();
+  sub->add_option("--seed", args->seed, "seed of the random terrain")->capture_default_str();
+  sub->add_option("--out", args->out,
+                  "folder for series.csv (sensors and motor commands per tick) and summary.json");
+  sub->add_option("--format", args->format, "summary format on standard output")
+      ->check(CLI::IsMember({"json", "text"}))
+      ->capture_default_str();
+  sub->add_option("--video", args->video,
+                  "render the run into this MP4 (camera follows the robot)");
+  sub->add_option("--snapshots", args->snapshots, "folder for PNG snapshots");
+  sub->add_option("--snapshot-times", args->snapshot_times, "snapshot times, s, e.g. 1,5,10");
+  sub->add_option("--snapshot-every", args->snapshot_every, "a snapshot every S seconds (0 = off)")
+      ->capture_default_str();
+  sub->add_option("--width", args->width, "image width, pixels")->capture_default_str();
+  sub->add_option("--height", args->height, "image height, pixels")->capture_default_str();
+  sub->add_option("--view", args->view, "camera view")
+      ->check(CLI::IsMember({"three-quarter", "side", "front"}))
+      ->capture_default_str();
+  sub->add_option("--model", args->model, "robot model file")->capture_default_str();
+  AddConfigOptions(sub, args->config);
+  sub->callback([args, &ctx] { Run(*args, ctx); });
+}
+
+}  // namespace sarnwalk::cli

@@ -1,0 +1,89 @@
+// `sarnwalk train`: trains the six forward models on flat ground (paper section 4.1) and writes the
+// model file, the per-tick training series and a summary.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "sarnwalk/cli/commands.h"
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/experiment/trial.h"
+#include "sarnwalk/experiment/training.h"
+#include "sarnwalk/forward_model/model_file.h"
+#include "sarnwalk/io/config.h"
+#include "sarnwalk/io/files.h"
+
+namespace sarnwalk::cli {
+namespace {
+
+struct TrainArgs {
+  std::string out = "runs/train";
+  std::string forward_model = "sarn";
+  std::string model = "models/amos2.xml";
+  ConfigArgs config;
+};
+
+void Train(const TrainArgs& args, Context& ctx) {
+  experiment::TrainingParams p;
+  p.forward_model = args.forward_model;
+  io::Configure(p, args.config.file, args.config.sets);
+  const std::string robot_xml = experiment::ReadRobotModel(args.model);
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  experiment::TrainingProgress progress;
+  if (tty) {
+    progress = [](std::string_view stage, long done, long total) {
+      std::fprintf(stderr, "\r  %-8.*s %7ld / %ld", static_cast<int>(stage.size()), stage.data(),
+                   done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+  }
+  const experiment::TrainingResult r = experiment::TrainForwardModels(p, robot_xml, progress);
+  nlohmann::json j;
+  j["status"] = r.status;
+  j["reason"] = r.reason;
+  j["forward_model"] = p.forward_model;
+  j["ticks"] = r.series.rows.size();
+  j["walk_wall_s"] = r.walk_wall_s;
+  j["train_wall_s"] = r.train_wall_s;
+  nlohmann::json legs = nlohmann::json::object();
+  for (int l = 0; l < kNumLegs; ++l) {
+    nlohmann::json leg;
+    for (int g = 0; g < forward_model::kNumGaitSlots; ++g) {
+      leg[std::string(experiment::kTrainingGaits[g])] = {{"mse", r.mse[l][g]},
+                                                         {"weight_change", r.weight_change[l][g]}};
+    }
+    legs[std::string(kLegNames[l])] = leg;
+  }
+  j["legs"] = legs;
+  j["params"] = io::ToJson(Flatten(p));
+  const std::filesystem::path dir(args.out);
+  if (r.status == "ok") io::WriteFileAtomic(dir / "forward_models.txt", SerializeLegModels(r.models));
+  io::WriteFileAtomic(dir / "training.csv", r.series.ToCsv());
+  io::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
+  std::cerr << "wrote " << (dir / "forward_models.txt").string() << ", "
+            << (dir / "training.csv").string() << ", " << (dir / "summary.json").string() << "\n";
+  std::cout << j.dump(2) << "\n";
+  ctx.exit_code = r.status == "ok" ? 0 : 1;
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app, Context& ctx) {
+  auto args = std::make_shared<TrainArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "train",
+      "train the six forward models on flat ground (wave, tetrapod, caterpillar, 2500 ticks each, "
+      "3 cycles); writes forward_models.txt, training.csv and summary.json");
+  sub->add_option("--out", args->out, "output folder")->capture_default_str();
+  sub->add_option("--forward-model", args->forward_model, "forward model to train")
+      ->check(CLI::IsMember({"sarn", "adaptive-neuron"}))
+      ->capture_default_str();
+  sub->add_option("--model", args->model, "robot model file (MJCF)")->capture_default_str();
+  AddConfigOptions(sub, args->config);
+  sub->callback([args, &ctx] { Train(*args, ctx); });
+}
+
+}  // namespace sarnwalk::cli

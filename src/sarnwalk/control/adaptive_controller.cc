@@ -1,0 +1,73 @@
+#include "sarnwalk/control/adaptive_controller.h"
+
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/neural/gaits.h"
+
+namespace sarnwalk::control {
+namespace {
+
+neural::LocomotionParams NetworkParams(const ControllerConfig& config) {
+  neural::LocomotionParams p;
+  p.mi = neural::GaitMi(config.gait);
+  p.direction = config.direction;
+  p.control_period = config.control_period;
+  return p;
+}
+
+}  // namespace
+
+int GaitSlot(std::string_view gait) {
+  if (gait == "wave") return 0;
+  if (gait == "tetrapod") return 1;
+  if (gait == "caterpillar") return 2;
+  throw UserError("the forward models are trained for wave, tetrapod and caterpillar, got gait '" +
+                  std::string(gait) + "'");
+}
+
+AdaptiveController::AdaptiveController(const ControllerConfig& config, const AdaptiveParams& params,
+                                       const LegModels* models)
+    : params_(params), mode_(ParseBackboneMode(params.reflex.backbone)),
+      network_(NetworkParams(config)) {
+  Validate(params_);
+  if (models != nullptr && (*models)[0]) {
+    const int slot = GaitSlot(config.gait);
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (!(*models)[i]) throw UserError("forward model of leg " + std::string(kLegNames[i]) + " missing");
+      models_[i] = (*models)[i]->Clone();
+      models_[i]->SelectGait(slot);
+    }
+  }
+  Reset();
+}
+
+void AdaptiveController::Reset() {
+  network_.Reset();
+  for (auto& m : models_) {
+    if (m) m->ResetState();
+  }
+  reflex_ = ReflexState{};
+  adaptation_ = neural::LegAdaptation{};
+  rf_.fill(0.0);
+  ctr_.fill(-1.0);
+  ticks_ = 0;
+}
+
+const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
+  if (ticks_ > 0) {
+    // without forward models every prediction equals the contact: no error, no leg reflexes; the
+    // range-sensor backbone control (climb mode) still acts, so both conditions share it
+    const auto& rf = has_forward_models() ? rf_ : sensors.foot_contact;
+    StepReflexes(params_.reflex, params_.gap, params_.climb, mode_, rf, sensors.foot_contact, ctr_,
+                 sensors.front_range, reflex_, adaptation_);
+    if (ticks_ < params_.warmup_ticks) adaptation_ = neural::LegAdaptation{};
+  }
+  const MotorCommand& command = network_.Step(adaptation_);
+  for (int i = 0; i < kNumLegs; ++i) {
+    ctr_[i] = network_.ctr_premotor(static_cast<Leg>(i));
+    if (models_[i]) rf_[i] = models_[i]->Predict(ctr_[i]);
+  }
+  ++ticks_;
+  return command;
+}
+
+}  // namespace sarnwalk::control

@@ -1,0 +1,74 @@
+#pragma once
+// The closed-loop adaptive controller of Dasgupta et al. 2015 (Fig. 1a, Fig. 2a): the CPG-based
+// locomotion network (neural/) makes the rhythm; each leg's forward model (forward_model/) turns the
+// efference copy of its CTr premotor signal into the foot contact it expects; the difference to the
+// real contact drives searching, elevation and backbone control (reflexes.h), whose offsets shape the
+// next motor commands. Without forward models (the control condition) the same network walks with
+// no forward-model reflexes; the range-sensor backbone control of the climb mode acts in both.
+//
+// One tick (sensors of the last tick in, commands out):
+//   1. Delta = RF(t-1) - FC(t-1) per leg, with RF(t-1) predicted from the efference copy m_C(t-1)
+//      that produced the motion the sensors report; reflexes update (after `warmup_ticks`);
+//   2. the network steps with the reflexes' LegAdaptation -> commands and new efference copies;
+//   3. each forward model predicts RF(t) from its new efference copy.
+#include <array>
+#include <memory>
+
+#include "sarnwalk/control/controller.h"
+#include "sarnwalk/control/reflexes.h"
+#include "sarnwalk/forward_model/forward_model.h"
+#include "sarnwalk/neural/locomotion_network.h"
+
+namespace sarnwalk::control {
+
+struct AdaptiveParams {
+  int warmup_ticks = 100;  // ticks before the reflexes act (the reservoirs settle first)
+  ReflexParams reflex;
+  GapParams gap;
+  ClimbParams climb;
+
+  template <class V>
+  void Visit(V& v) {
+    v("warmup_ticks", warmup_ticks, {.unit = "ticks", .lo = 0, .hi = 1000000,
+                                     .doc = "ticks before the reflexes act"});
+    v.Section("reflex", reflex);
+    v.Section("gap", gap);
+    v.Section("climb", climb);
+  }
+};
+
+using forward_model::LegModels;
+
+// the gait slot of a gait name: wave 0, tetrapod 1, caterpillar 2; throws UserError for others.
+int GaitSlot(std::string_view gait);
+
+class AdaptiveController final : public Controller {
+ public:
+  // `models` may hold nullptrs only all together (the control condition); each model is cloned.
+  // Throws UserError for an unknown gait, direction or backbone mode.
+  AdaptiveController(const ControllerConfig& config, const AdaptiveParams& params,
+                     const LegModels* models);
+
+  std::string_view name() const override { return "adaptive"; }
+  void Reset() override;
+  const MotorCommand& Step(const SensorFrame& sensors) override;
+
+  const ReflexState& reflex_state() const { return reflex_; }
+  const neural::LegAdaptation& adaptation() const { return adaptation_; }
+  const std::array<double, kNumLegs>& prediction() const { return rf_; }
+  const neural::LocomotionNetwork& network() const { return network_; }
+  bool has_forward_models() const { return static_cast<bool>(models_[0]); }
+
+ private:
+  AdaptiveParams params_;
+  BackboneMode mode_;
+  neural::LocomotionNetwork network_;
+  LegModels models_;
+  ReflexState reflex_;
+  neural::LegAdaptation adaptation_;
+  std::array<double, kNumLegs> rf_{};   // predictions for the last efference copies
+  std::array<double, kNumLegs> ctr_{};  // the last efference copies
+  long ticks_ = 0;
+};
+
+}  // namespace sarnwalk::control

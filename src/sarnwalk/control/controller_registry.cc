@@ -1,0 +1,36 @@
+// The controller list: one line per controller (STYLE.md item 11).
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/control/controller.h"
+#include "sarnwalk/control/open_loop_controller.h"
+
+namespace sarnwalk::control {
+namespace {
+
+template <class C>
+std::unique_ptr<Controller> Make(const ControllerConfig& config) {
+  return std::make_unique<C>(config);
+}
+
+}  // namespace
+
+const std::vector<ControllerEntry>& ControllerRegistry() {
+  static const std::vector<ControllerEntry> kControllers = {
+      {"open-loop", "CPG gait player without feedback", &Make<OpenLoopController>},
+  };
+  return kControllers;
+}
+
+std::string ControllerNames() {
+  std::string s;
+  for (const auto& c : ControllerRegistry()) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  return s;
+}
+
+std::unique_ptr<Controller> MakeController(std::string_view name, const ControllerConfig& config) {
+  for (const auto& c : ControllerRegistry()) {
+    if (c.name == name) return c.make(config);
+  }
+  throw UserError("unknown controller '" + std::string(name) + "'; valid: " + ControllerNames());
+}
+
+}  // namespace sarnwalk::control

@@ -1,0 +1,153 @@
+#pragma once
+// Searching, elevation and backbone-joint control driven by the forward models' prediction error
+// (Dasgupta et al. 2015 section 4.2, eq. 8, Figs. 6-8; Manoonpong et al. 2013; Goldschmidt et al.
+// 2014; reference controller.md sections 5-6).
+//
+// Per leg and tick, with the forward model's expected contact RF and the real contact FC (both in
+// [0, 1], 1 = ground contact) and the leg's phase read from its efference copy (stance while the
+// CTr premotor signal is -1, swing otherwise):
+//
+//   Delta(t) = RF(t) - FC(t)                                               (eq. 8)
+//   S(t) = S(t-1) + max( Delta(t) - d0, 0)   in stance   (searching neuron, linear, self-weight 1)
+//   E(t) = E(t-1) + max(-Delta(t) - d0, 0)   in swing    (elevation neuron, linear, self-weight 1)
+//   both reset to 0 at the start of every swing; S_prev = max of S over the previous stance.
+//   d0 is a dead band that keeps the small prediction error of normal walking from accumulating.
+//
+// Leg actions (deg, into neural::LegAdaptation):
+//   searching (stance):  CTr offset = min(g_ctr S, max_ctr), FTi offset = min(g_fti S, max_fti)
+//                        (hind legs x hind_gain): the leg is pushed down and the tibia extended until
+//                        the foot finds ground;
+//   elevation (swing):   while E > theta_e, CTr offset = -elevate_ctr (leg lifted higher) and FTi
+//                        offset = +elevate_fti (tibia extended to reach over the obstacle).
+//
+// Gap crossing (backbone, paper Fig. 7; reference 6.2): G = mean S_prev of the two front legs.
+//   while G > theta_gap a counter k counts ticks; the backbone tilts up by k_bj G (normalized), and
+//   the front legs reach further (TC forward limit + k_tc S_prev, FTi + k_fti_gap S_prev);
+//   time-outs: k > t_up -> tilt down (-down_bj), k > t_down -> back to normal, k > t_reset -> k = 0.
+//   Searching and elevation are off in this mode (as in the original gap controller).
+//
+// Climbing (reactive backbone control after Goldschmidt et al. 2014; reference 6.3):
+//   n0(t) = lp n0(t-1) + (1 - lp) max(US_right, US_left)     (range sensors, 1 = near)
+//   n1 = 1 if both front feet have lost contact (FC < 0.5) and n0 < 0.1, else 0
+//   n4(t) = lp n4(t-1) - (1 - lp) n1                         (drives the front down after foot loss)
+//   backbone = normal + min(k_up n0, up_max) + down_max n4
+#include <array>
+
+#include "sarnwalk/common/amos2.h"
+#include "sarnwalk/common/params.h"
+#include "sarnwalk/neural/motor_mapping.h"
+
+namespace sarnwalk::control {
+
+enum class BackboneMode : int { kNone, kGap, kClimb, kCount };
+inline constexpr std::array<std::string_view, 3> kBackboneModeNames = {"none", "gap", "climb"};
+
+struct ReflexParams {
+  double dead_band = 0.15;       // d0, error below it does not accumulate
+  double search_ctr_gain = 1.0;  // g_ctr, deg per unit of S
+  double search_fti_gain = 1.0;  // g_fti, deg per unit of S
+  double search_ctr_max = 30.0;  // deg, largest CTr searching offset
+  double search_fti_max = 40.0;  // deg, largest FTi searching offset
+  double hind_gain = 0.7;        // factor on the hind legs' searching offsets
+  double elevate_threshold = 1.0;  // theta_e, E above it lifts the leg
+  double elevate_ctr = 20.0;     // deg the CTr range is raised while elevating
+  double elevate_fti = 20.0;     // deg the tibia is extended while elevating
+  std::string backbone = "none"; // backbone mode: none, gap, climb
+
+  template <class V>
+  void Visit(V& v) {
+    v("dead_band", dead_band, {.lo = 0.0, .hi = 1.0, .doc = "error below it does not accumulate"});
+    v("search_ctr_gain", search_ctr_gain, {.unit = "deg", .lo = 0.0, .hi = 100.0,
+                                           .doc = "CTr searching offset per unit accumulated error"});
+    v("search_fti_gain", search_fti_gain, {.unit = "deg", .lo = 0.0, .hi = 100.0,
+                                           .doc = "FTi searching offset per unit accumulated error"});
+    v("search_ctr_max", search_ctr_max, {.unit = "deg", .lo = 0.0, .hi = 90.0,
+                                         .doc = "largest CTr searching offset"});
+    v("search_fti_max", search_fti_max, {.unit = "deg", .lo = 0.0, .hi = 110.0,
+                                         .doc = "largest FTi searching offset"});
+    v("hind_gain", hind_gain, {.lo = 0.0, .hi = 2.0, .doc = "factor on the hind legs' offsets"});
+    v("elevate_threshold", elevate_threshold, {.lo = 0.0, .hi = 1000.0,
+                                               .doc = "accumulated swing error that lifts the leg"});
+    v("elevate_ctr", elevate_ctr, {.unit = "deg", .lo = 0.0, .hi = 90.0,
+                                   .doc = "CTr lift while elevating"});
+    v("elevate_fti", elevate_fti, {.unit = "deg", .lo = 0.0, .hi = 110.0,
+                                   .doc = "FTi extension while elevating"});
+    v("backbone", backbone, {.doc = "backbone-joint control", .choices = {"none", "gap", "climb"}});
+  }
+};
+
+struct GapParams {
+  double threshold = 3.0;   // theta_gap, front-leg S_prev that starts a crossing
+  double bj_gain = 0.03;    // k_bj, normalized backbone tilt per unit of G
+  double bj_max = 0.6;      // largest upward tilt, normalized (27 deg)
+  double down_bj = 0.1;     // tilt down after t_up, normalized
+  int t_up = 80;            // ticks of tilting up before the time-out
+  int t_down = 100;         // ticks until the backbone returns to normal
+  int t_reset = 200;        // ticks until the counter restarts
+  double tc_gain = 1.0;     // deg of extra TC reach per unit S_prev (front legs)
+  double tc_max = 20.0;     // deg, largest extra TC reach
+  double fti_gain = 1.5;    // deg of tibia extension per unit S_prev (front legs)
+  double fti_max = 40.0;    // deg
+
+  template <class V>
+  void Visit(V& v) {
+    v("threshold", threshold, {.lo = 0.0, .hi = 1000.0, .doc = "front-leg error that starts a crossing"});
+    v("bj_gain", bj_gain, {.lo = 0.0, .hi = 1.0, .doc = "backbone tilt per unit error (normalized)"});
+    v("bj_max", bj_max, {.lo = 0.0, .hi = 1.0, .doc = "largest upward tilt (normalized, 1 = 45 deg)"});
+    v("down_bj", down_bj, {.lo = 0.0, .hi = 1.0, .doc = "downward tilt after the up time-out"});
+    v("t_up", t_up, {.unit = "ticks", .lo = 1, .hi = 100000, .doc = "up time-out"});
+    v("t_down", t_down, {.unit = "ticks", .lo = 1, .hi = 100000, .doc = "down time-out"});
+    v("t_reset", t_reset, {.unit = "ticks", .lo = 1, .hi = 100000, .doc = "counter restart"});
+    v("tc_gain", tc_gain, {.unit = "deg", .lo = 0.0, .hi = 100.0, .doc = "extra TC reach per unit error"});
+    v("tc_max", tc_max, {.unit = "deg", .lo = 0.0, .hi = 90.0, .doc = "largest extra TC reach"});
+    v("fti_gain", fti_gain, {.unit = "deg", .lo = 0.0, .hi = 100.0, .doc = "tibia extension per unit error"});
+    v("fti_max", fti_max, {.unit = "deg", .lo = 0.0, .hi = 110.0, .doc = "largest tibia extension"});
+  }
+};
+
+struct ClimbParams {
+  double lowpass = 0.9;    // lp, low-pass factor of the range and foot-loss neurons
+  double up_gain = 1.5;    // k_up, normalized tilt per unit of n0
+  double up_max = 0.5;     // largest upward tilt, normalized
+  double down_max = 0.4;   // tilt down at full foot loss, normalized
+
+  template <class V>
+  void Visit(V& v) {
+    v("lowpass", lowpass, {.lo = 0.0, .hi = 1.0, .hi_open = true, .doc = "low-pass factor"});
+    v("up_gain", up_gain, {.lo = 0.0, .hi = 10.0, .doc = "tilt per unit range signal (normalized)"});
+    v("up_max", up_max, {.lo = 0.0, .hi = 1.0, .doc = "largest upward tilt (normalized)"});
+    v("down_max", down_max, {.lo = 0.0, .hi = 1.0, .doc = "downward tilt after front-foot loss"});
+  }
+};
+
+// the accumulators of one leg.
+struct LegReflexState {
+  bool swing = false;     // phase of the last tick
+  double delta = 0;       // Delta(t), eq. 8
+  double search = 0;      // S(t)
+  double elevate = 0;     // E(t)
+  double search_peak = 0;       // max of S over the current stance
+  double search_peak_prev = 0;  // max of S over the previous stance
+};
+
+struct ReflexState {
+  std::array<LegReflexState, kNumLegs> legs;
+  int gap_counter = 0;    // k, ticks since the crossing started
+  double gap_signal = 0;  // G
+  double climb_n0 = 0, climb_n4 = 0;
+  double backbone_offset = 0;  // normalized, added to the normal position
+};
+
+// one tick: updates the accumulators of every leg from predictions `rf`, contacts `fc` and the
+// efference copies `ctr_premotor` of the tick they belong to; writes the adaptation for the next
+// network step.
+void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbParams& climb,
+                  BackboneMode mode, const std::array<double, kNumLegs>& rf,
+                  const std::array<double, kNumLegs>& fc,
+                  const std::array<double, kNumLegs>& ctr_premotor,
+                  const std::array<double, 2>& front_range, ReflexState& state,
+                  neural::LegAdaptation& out);
+
+BackboneMode ParseBackboneMode(std::string_view name);
+
+}  // namespace sarnwalk::control

@@ -1,0 +1,162 @@
+#include "sarnwalk/experiment/training.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/control/open_loop_controller.h"
+#include "sarnwalk/neural/gaits.h"
+#include "sarnwalk/neural/locomotion_network.h"
+#include "sarnwalk/sim/course.h"
+
+namespace sarnwalk::experiment {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::unique_ptr<forward_model::ForwardModel> MakeModel(const TrainingParams& p, int leg) {
+  if (p.forward_model == "sarn") {
+    return std::make_unique<forward_model::SarnForwardModel>(p.sarn, p.seed + leg);
+  }
+  return std::make_unique<forward_model::AdaptiveNeuronModel>(p.adaptive_neuron);
+}
+
+}  // namespace
+
+WalkRecord RecordTrainingWalk(const TrainingParams& training, const std::string& robot_xml,
+                              const TrainingProgress& progress) {
+  TrainingParams params = training;
+  Validate(params);
+  auto course = sim::MakeCourse("flat");
+  sim::Simulation sim(robot_xml, course->Build(params.seed), params.sim);
+  neural::LocomotionParams lp;
+  lp.control_period = params.sim.control_period;
+  lp.mi = neural::GaitMi(kTrainingGaits[0]);
+  neural::LocomotionNetwork net(lp);
+  const auto t0 = std::chrono::steady_clock::now();
+  WalkRecord rec;
+  const long total =
+      static_cast<long>(params.gait_block) * forward_model::kNumGaitSlots * params.cycles;
+  rec.ctr.reserve(total);
+  rec.fc.reserve(total);
+  rec.slot.reserve(total);
+  for (long t = 0; t < total; ++t) {
+    const int slot = static_cast<int>((t / params.gait_block) % forward_model::kNumGaitSlots);
+    if (t % params.gait_block == 0) net.SetMi(neural::GaitMi(kTrainingGaits[slot]));
+    const MotorCommand& cmd = net.Step();
+    const SensorFrame& s = sim.Step(cmd);
+    if (sim.status() != sim::SimStatus::kOk) {
+      rec.status = "failed";
+      rec.reason = "simulation unstable at tick " + std::to_string(t) + ": " + sim.status_reason();
+      return rec;
+    }
+    std::array<double, kNumLegs> ctr;
+    for (int l = 0; l < kNumLegs; ++l) ctr[l] = net.ctr_premotor(static_cast<Leg>(l));
+    rec.ctr.push_back(ctr);
+    rec.fc.push_back(s.foot_contact);
+    rec.slot.push_back(slot);
+    if (progress && t % 500 == 0) progress("walk", t, total);
+  }
+  if (progress) progress("walk", total, total);
+  rec.wall_s = Seconds(t0);
+  return rec;
+}
+
+TrainingResult TrainForwardModels(const TrainingParams& params, const std::string& robot_xml,
+                                  const TrainingProgress& progress) {
+  TrainingParams p = params;
+  Validate(p);
+  const WalkRecord walk = RecordTrainingWalk(p, robot_xml, progress);
+  TrainingResult result = LearnFromWalk(p, walk, progress);
+  result.walk_wall_s = walk.wall_s;
+  return result;
+}
+
+TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,
+                             const TrainingProgress& progress) {
+  TrainingParams p = params;
+  Validate(p);
+  if (p.eval_ticks > p.gait_block) {
+    throw UserError("eval_ticks must be <= gait_block (" + std::to_string(p.gait_block) +
+                    "), got " + std::to_string(p.eval_ticks));
+  }
+  TrainingResult result;
+  if (walk.status != "ok") {
+    result.status = walk.status;
+    result.reason = walk.reason;
+    return result;
+  }
+  const long total = static_cast<long>(walk.ctr.size());
+  const long needed = static_cast<long>(p.gait_block) * forward_model::kNumGaitSlots * p.cycles;
+  if (total != needed) {
+    throw UserError("the recorded walk has " + std::to_string(total) +
+                    " ticks, the protocol needs " + std::to_string(needed));
+  }
+  for (int l = 0; l < kNumLegs; ++l) result.models[l] = MakeModel(p, l);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int l = 0; l < kNumLegs; ++l) {
+    Eigen::VectorXd series(total);
+    for (long t = 0; t < total; ++t) series[t] = walk.ctr[t][l];
+    result.models[l]->Prepare(series);
+    result.models[l]->ResetState();
+    if (progress) progress("pretrain", l + 1, kNumLegs);
+  }
+
+  auto& table = result.series;
+  table.columns = {"tick", "gait"};
+  for (const char* what : {"ctr_", "fc_", "rf_", "err_", "wnorm_"}) {
+    for (auto leg : kLegNames) table.columns.push_back(what + std::string(leg));
+  }
+  table.rows.reserve(total);
+  // weight norms at the start of each block's evaluation window
+  std::array<double, kNumLegs> norm_at_eval{};
+  std::array<std::array<double, forward_model::kNumGaitSlots>, kNumLegs> sq{};
+  const long last_cycle_start =
+      total - static_cast<long>(p.gait_block) * forward_model::kNumGaitSlots;
+  for (long t = 0; t < total; ++t) {
+    const int slot = walk.slot[t];
+    const long in_block = t % p.gait_block;
+    const bool eval = t >= last_cycle_start && in_block >= p.gait_block - p.eval_ticks;
+    std::vector<double> row(table.columns.size());
+    row[0] = static_cast<double>(t);
+    row[1] = slot;
+    for (int l = 0; l < kNumLegs; ++l) {
+      auto& m = *result.models[l];
+      if (in_block == 0) m.SelectGait(slot);
+      if (eval && in_block == p.gait_block - p.eval_ticks) norm_at_eval[l] = m.WeightNorm(slot);
+      const double rf = m.Train(walk.ctr[t][l], walk.fc[t][l]);
+      const double err = rf - walk.fc[t][l];
+      if (eval) sq[l][slot] += err * err;
+      row[2 + l] = walk.ctr[t][l];
+      row[2 + kNumLegs + l] = walk.fc[t][l];
+      row[2 + 2 * kNumLegs + l] = rf;
+      row[2 + 3 * kNumLegs + l] = err;
+      row[2 + 4 * kNumLegs + l] = m.WeightNorm(slot);
+      if (in_block == p.gait_block - 1) {
+        m.StoreGait();
+        if (t >= last_cycle_start) {
+          const double n = m.WeightNorm(slot);
+          result.weight_change[l][slot] = n > 0 ? std::fabs(n - norm_at_eval[l]) / n : 0.0;
+        }
+      }
+      if (const std::string f = m.failure(); !f.empty() && result.status == "ok") {
+        result.status = "failed";
+        result.reason = std::string(kLegNames[l]) + ": " + f;
+      }
+    }
+    table.rows.push_back(std::move(row));
+    if (progress && t % 1000 == 0) progress("learn", t, total);
+  }
+  for (int l = 0; l < kNumLegs; ++l) {
+    for (int g = 0; g < forward_model::kNumGaitSlots; ++g)
+      result.mse[l][g] = sq[l][g] / p.eval_ticks;
+    result.models[l]->ResetState();
+  }
+  if (progress) progress("learn", total, total);
+  result.train_wall_s = Seconds(t0);
+  return result;
+}
+
+}  // namespace sarnwalk::experiment

@@ -1,0 +1,122 @@
+#pragma once
+// One trial: a course, a controller and a gait, run in simulation for a duration; the metrics of
+// the run (success, traverse time, distance, fall, ...) in a result struct, and optionally the
+// per-tick time series of sensors and motor commands.
+//
+// Definitions (rear-body centre p = SensorFrame::body_position, orientation SensorFrame::body_rpy):
+//   distance_m       p_x(end) - p_x(start): forward progress along the course (+x)
+//   lateral_drift_m  p_y(end) - p_y(start)
+//   heading_change   yaw(end) - yaw(start), wrapped to (-pi, pi]
+//   fell             |roll| > fall_tilt or |pitch| > fall_tilt (tipped over), or p_z dropped more
+//                    than fall_drop below its height at the start (fell off a platform, into a
+//                    gap); the trial ends at the fall
+//   success          p_x >= goal_x (course goal line) before the duration ends, without a fall
+//   traverse_time_s  the time of the first tick with p_x >= goal_x (NaN if never)
+//   mean_speed_m_s   distance_m / sim_time_s
+//   foot sink        penetration depth of the foot-terrain contacts at the end of each tick: the
+//                    mean over all ticks and contacts, and the maximum
+// A numerical failure (MuJoCo warning, NaN, blow-up; sim/simulation.h) ends the trial with status
+// "unstable" and a reason; it is recorded, never thrown (STYLE.md item 6c). Same parameters and
+// seed give a bit-identical result (all fields but the wall-clock ones).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sarnwalk/io/files.h"
+#include "sarnwalk/sim/simulation.h"
+
+namespace sarnwalk::experiment {
+
+struct TrialParams {
+  std::string course = "flat";             // course name (sim/course.h)
+  std::vector<std::string> course_params;  // "name=value" course parameters
+  std::string controller = "open-loop";    // controller name (control/controller.h)
+  std::string gait = "tetrapod";           // gait name (neural/gaits.h)
+  double duration = 20.0;                  // s of simulated time
+  std::uint64_t seed = 1;                  // random terrain (and any other randomness)
+  bool record_series = false;              // keep the per-tick time series
+  double fall_tilt_deg = 60.0;             // deg, |roll| or |pitch| beyond it is a fall
+  double fall_drop = 0.07;                 // m, body drop below its start height that is a fall
+  sim::SimParams sim;                      // physics timing
+
+  template <class V>
+  void Visit(V& v) {
+    v("course", course, {.unit = "", .doc = "course name"});
+    v("controller", controller, {.unit = "", .doc = "controller name"});
+    v("gait", gait, {.unit = "", .doc = "gait of the gait table"});
+    v("duration", duration,
+      {.unit = "s",
+       .lo = 0.0,
+       .hi = 3600.0,
+       .lo_open = true,
+       .doc = "simulated time of the trial"});
+    v("seed", seed, {.unit = "", .doc = "seed of the random terrain"});
+    v("record_series", record_series, {.unit = "", .doc = "keep the per-tick time series"});
+    v("fall_tilt_deg", fall_tilt_deg,
+      {.unit = "deg", .lo = 10.0, .hi = 180.0, .doc = "roll or pitch beyond it counts as a fall"});
+    v("fall_drop", fall_drop,
+      {.unit = "m",
+       .lo = 0.01,
+       .hi = 10.0,
+       .doc = "body drop below its start height that counts as a fall"});
+    v.Section("sim", sim);
+  }
+};
+
+struct TrialResult {
+  std::string status = "ok";        // "ok" or "unstable"
+  std::string reason;               // why the trial ended early ("" if it ran to the end)
+  bool success = false;             // crossed the goal line without falling
+  double traverse_time_s = 0.0;     // s, when the goal line was crossed (NaN if never)
+  double distance_m = 0.0;          // m, forward progress
+  double lateral_drift_m = 0.0;     // m
+  double heading_change_rad = 0.0;  // rad
+  bool fell = false;
+  double fall_time_s = 0.0;        // s (NaN if no fall)
+  double max_abs_roll_rad = 0.0;   // rad
+  double max_abs_pitch_rad = 0.0;  // rad
+  double mean_speed_m_s = 0.0;     // m/s
+  double mean_foot_sink_m = 0.0;   // m, mean foot-terrain penetration in contact
+  double max_foot_sink_m = 0.0;    // m, deepest foot-terrain penetration
+  double mean_foot_contact = 0.0;  // [0, 1], mean over feet and ticks of SensorFrame::foot_contact
+  int warnings = 0;                // MuJoCo warnings
+  double goal_x = 0.0;             // m, the course's goal line
+  double sim_time_s = 0.0;         // s simulated
+  long ticks = 0;                  // control ticks
+  double wall_time_s = 0.0;        // s of wall-clock time (not reproducible)
+  double realtime_factor = 0.0;    // sim_time_s / wall_time_s (not reproducible)
+  io::Table series;                // per-tick time series (empty unless record_series)
+};
+
+// optional observers of a running trial (called from the trial's thread).
+struct TrialHooks {
+  // every `progress_every` ticks: simulated time so far and the duration (s).
+  std::function<void(double time_s, double duration_s)> progress;
+  long progress_every = 100;
+  // after the reset and after every control tick (for rendering).
+  std::function<void(const sim::Simulation&)> on_tick;
+};
+
+// checks course, course parameters, controller and gait; throws UserError naming the bad value and
+// the valid ones. RunTrial() calls it; callers may call it first to fail before writing anything.
+void ValidateTrial(const TrialParams& params);
+
+// runs one trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError for
+// bad parameters (before simulating); numerical trouble is reported in the result.
+TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
+                     const TrialHooks& hooks = {});
+
+// column names of the time series: time_s, x, y, z, roll, pitch, yaw, angle_<motor> x 19,
+// contact_<leg> x 6, range_FR, range_FL, ir_<leg> x 6, cmd_<motor> x 19.
+std::vector<std::string> SeriesColumns();
+
+// the summary as a JSON object text (no time series), fields named as in TrialResult, NaN as null.
+std::string SummaryJson(const TrialParams& params, const TrialResult& result);
+
+// the text of the robot model file: `path` if it exists, else `path` relative to the parent of the
+// executable's directory (a build directory inside the source tree). Throws UserError naming both
+// if neither.
+std::string ReadRobotModel(const std::string& path = "models/amos2.xml");
+
+}  // namespace sarnwalk::experiment

@@ -1,0 +1,35 @@
+#include "sarnwalk/sim/terrain.h"
+
+#include <cassert>
+#include <cstdio>
+
+namespace sarnwalk::sim {
+
+std::string TerrainAssets() {
+  return R"(    <texture name="course_grid" type="2d" builtin="checker" rgb1="0.32 0.36 0.40" rgb2="0.22 0.25 0.28" width="256" height="256" mark="edge" markrgb="0.5 0.5 0.5"/>
+    <material name="course_floor" texture="course_grid" texrepeat="8 8" texuniform="true" reflectance="0.05"/>
+    <texture name="course_block_tex" type="2d" builtin="flat" rgb1="0.62 0.52 0.38" width="64" height="64" mark="edge" markrgb="0.35 0.28 0.2"/>
+    <material name="course_block" texture="course_block_tex" texrepeat="4 4" texuniform="true"/>
+)";
+}
+
+std::string FloorPlane(const GroundParams& ground) {
+  return "    <geom name=\"course_floor\" type=\"plane\" size=\"0 0 0.05\" "
+         "material=\"course_floor\"" +
+         GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+}
+
+std::string TerrainBox(const std::string& name, double x0, double x1, double y0, double y1,
+                       double bottom, double top, const GroundParams& ground,
+                       const char* material) {
+  assert(x1 > x0 && y1 > y0 && top > bottom);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "    <geom name=\"%s\" type=\"box\" pos=\"%.9g %.9g %.9g\" size=\"%.9g %.9g %.9g\""
+                " material=\"%s\"",
+                name.c_str(), 0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (bottom + top),
+                0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * (top - bottom), material);
+  return buf + GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+}
+
+}  // namespace sarnwalk::sim

@@ -1,0 +1,21 @@
+#pragma once
+// MJCF text for course terrain: the floor plane, static boxes and the shared materials.
+// Every geom written here carries the ground contact of elasticity.h.
+#include <string>
+
+#include "sarnwalk/sim/course.h"
+
+namespace sarnwalk::sim {
+
+// textures and materials used by the terrain geoms ("course_floor", "course_block").
+std::string TerrainAssets();
+
+// the infinite floor plane z = 0.
+std::string FloorPlane(const GroundParams& ground);
+
+// a static box spanning x in [x0, x1], y in [y0, y1] and z in [bottom, top] (m).
+std::string TerrainBox(const std::string& name, double x0, double x1, double y0, double y1,
+                       double bottom, double top, const GroundParams& ground,
+                       const char* material = "course_block");
+
+}  // namespace sarnwalk::sim

@@ -1,0 +1,106 @@
+// `sarnwalk run` and `sarnwalk courses`, through the real binary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_test_util.h"
+
+namespace sarnwalk {
+namespace {
+
+using testing::RunCli;
+
+TEST(CoursesCli, ListsEveryCourseWithParametersUnitsDefaultsAndRanges) {
+  auto r = RunCli("courses");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"flat:", "gap:", "rough:", "obstacle:", "stairs:"}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  }
+  EXPECT_NE(r.out.find("width       0.15 m        [0, 0.5] m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("max_height  0.08 m"), std::string::npos);
+  EXPECT_NE(r.out.find("elasticity"), std::string::npos);
+  auto j = RunCli("courses --format json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto list = nlohmann::json::parse(j.out);
+  ASSERT_EQ(list.size(), 5u);
+  EXPECT_EQ(list[1]["name"], "gap");
+  EXPECT_EQ(list[1]["params"][2]["name"], "width");
+  EXPECT_EQ(list[1]["params"][2]["unit"], "m");
+  EXPECT_DOUBLE_EQ(list[1]["params"][2]["default"].get<double>(), 0.15);
+}
+
+TEST(RunCli, PrintsTheJsonSummary) {
+  auto r = RunCli("run flat --controller open-loop --gait tripod --duration 3 --param length=0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"success", "traverse_time_s", "distance_m", "fell", "mean_speed_m_s",
+                          "warnings", "sim_time_s", "wall_time_s", "realtime_factor", "status"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["warnings"], 0);
+  EXPECT_EQ(j["fell"], false);
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 3.0, 0.04);
+  EXPECT_DOUBLE_EQ(j["course_params"]["length"].get<double>(), 0.05);
+  EXPECT_EQ(r.err, "");  // no progress output when stderr is not a terminal
+}
+
+TEST(RunCli, OutWritesSeriesAndSummary) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_out";
+  std::filesystem::remove_all(dir);
+  auto r = RunCli("run rough --gait tetrapod --duration 1 --seed 4 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = testing::Slurp(dir / "series.csv");
+  EXPECT_EQ(csv.rfind("time_s,x,y,z,roll,pitch,yaw,angle_TR0", 0), 0u);
+  EXPECT_NE(csv.find("cmd_BJ\n"), std::string::npos);
+  const auto summary = nlohmann::json::parse(testing::Slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["seed"], 4);
+  EXPECT_EQ(nlohmann::json::parse(r.out), summary);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunCli, BadInputListsTheValidNamesOrRangeAndExitsTwo) {
+  auto r = RunCli("run swamp");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown course 'swamp'; valid: flat, gap, rough, obstacle, stairs"),
+            std::string::npos)
+      << r.err;
+  r = RunCli("run gap --param wdth=0.2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown parameter 'wdth'; valid: elasticity, friction, width, width2"),
+            std::string::npos)
+      << r.err;
+  r = RunCli("run gap --param width=0.9");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("width must be in [0, 0.5] m, got 0.9"), std::string::npos) << r.err;
+  r = RunCli("run flat --param elasticity=0.5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("elasticity must be in [1, 100], got 0.5"), std::string::npos) << r.err;
+  r = RunCli("run flat --gait gallop");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("tetrapod"), std::string::npos) << r.err;
+  r = RunCli("run flat --controller magic");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("open-loop"), std::string::npos) << r.err;
+  r = RunCli("run flat --duration -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("duration"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(RunCli, SnapshotsAtChosenTimes) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_snaps";
+  std::filesystem::remove_all(dir);
+  auto r = RunCli("run flat --duration 1 --width 160 --height 120 --snapshots " + dir.string() +
+                  " --snapshot-times 0,0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int pngs = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sarnwalk

@@ -1,0 +1,132 @@
+#include "sarnwalk/control/reflexes.h"
+
+#include <gtest/gtest.h>
+
+namespace sarnwalk::control {
+namespace {
+
+constexpr double kEps = 1e-12;
+using Legs = std::array<double, kNumLegs>;
+
+struct Harness {
+  ReflexParams reflex;
+  GapParams gap;
+  ClimbParams climb;
+  BackboneMode mode = BackboneMode::kNone;
+  ReflexState state;
+  neural::LegAdaptation out;
+  void Tick(const Legs& rf, const Legs& fc, const Legs& ctr, std::array<double, 2> range = {0, 0}) {
+    StepReflexes(reflex, gap, climb, mode, rf, fc, ctr, range, state, out);
+  }
+};
+
+Legs All(double v) {
+  Legs a;
+  a.fill(v);
+  return a;
+}
+
+TEST(Reflexes, SearchingAccumulatesPositiveErrorInStanceAndResetsAtSwing) {
+  Harness h;
+  // R0 expects contact (RF 0.9) but feels only 0.4: Delta 0.5, above the dead band 0.15
+  Legs rf = All(0.9), fc = All(0.9);
+  fc[kR0] = 0.4;
+  for (int t = 0; t < 10; ++t) h.Tick(rf, fc, All(-1.0));
+  EXPECT_NEAR(h.state.legs[kR0].search, 10 * (0.5 - 0.15), kEps);
+  EXPECT_NEAR(h.out.ctr_offset_deg[kR0], 3.5, kEps);  // 1 deg per unit
+  EXPECT_NEAR(h.out.fti_offset_deg[kR0], 3.5, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);           // the others feel what they expect
+  // a hind leg with the same error gets hind_gain of it
+  fc[kR2] = 0.4;
+  h.Tick(rf, fc, All(-1.0));
+  EXPECT_NEAR(h.out.ctr_offset_deg[kR2], 0.7 * 0.35, kEps);
+  // swing start: S back to 0, the stance's peak remembered
+  Legs swing = All(-1.0);
+  swing[kR0] = 0.5;
+  h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.state.legs[kR0].search, 0.0);
+  EXPECT_NEAR(h.state.legs[kR0].search_peak_prev, 11 * 0.35, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
+}
+
+TEST(Reflexes, SearchingOffsetsAreCapped) {
+  Harness h;
+  for (int t = 0; t < 200; ++t) h.Tick(All(1.0), All(0.0), All(-1.0));
+  EXPECT_EQ(h.out.ctr_offset_deg[kL1], 30.0);
+  EXPECT_EQ(h.out.fti_offset_deg[kL1], 40.0);
+}
+
+TEST(Reflexes, ElevationLiftsTheLegAfterAnEarlyContactInSwing) {
+  Harness h;
+  Legs swing = All(0.5);  // all legs lifted
+  Legs rf = All(0.0), fc = All(0.0);
+  fc[kL0] = 1.0;          // L0 hits something while it should be in the air: Delta = -1
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kL0].elevate, 0.85, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kL0], 0.0);  // not above the threshold 1 yet
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kL0].elevate, 1.7, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kL0], -20.0);
+  EXPECT_EQ(h.out.fti_offset_deg[kL0], 20.0);
+}
+
+TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
+  Harness h;
+  for (int t = 0; t < 500; ++t) {
+    const bool swing = t % 50 < 8;
+    Legs ctr = All(swing ? 0.5 : -1.0), contact = All(swing ? 0.0 : 1.0);
+    Legs rf = contact;
+    for (double& v : rf) v += 0.1;  // small errors stay inside the dead band
+    h.Tick(rf, contact, ctr);
+    for (int l = 0; l < kNumLegs; ++l) {
+      ASSERT_EQ(h.out.ctr_offset_deg[l], 0.0);
+      ASSERT_EQ(h.out.fti_offset_deg[l], 0.0);
+    }
+    ASSERT_NEAR(h.out.backbone, neural::kBackboneNormal, kEps);
+  }
+}
+
+TEST(Reflexes, GapCrossingTiltsUpThenTimesOut) {
+  Harness h;
+  h.mode = BackboneMode::kGap;
+  // one stance with front feet over the gap (Delta 0.65 for 10 ticks: S_prev = 5 > threshold 3)
+  Legs rf = All(0.9), fc = All(0.9);
+  fc[kR0] = fc[kL0] = 0.1;
+  for (int t = 0; t < 10; ++t) h.Tick(rf, fc, All(-1.0));
+  EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal, kEps);  // nothing during the first stance
+  Legs swing = All(-1.0);
+  swing[kR0] = swing[kL0] = 0.5;
+  h.Tick(rf, fc, swing);  // swing: the stance's peak becomes S_prev and drives the backbone
+  const double g = 10 * 0.65;
+  EXPECT_NEAR(h.state.gap_signal, g, 1e-9);
+  EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal + 0.03 * g, 1e-9);
+  EXPECT_NEAR(h.out.tc_offset_deg[kR0], g, 1e-9);
+  EXPECT_NEAR(h.out.fti_offset_deg[kL0], 1.5 * g, 1e-9);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);  // searching is off in gap mode
+  // keep the front legs in swing (S_prev stays) and follow the time-outs
+  for (int k = 2; k <= 80; ++k) h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal + 0.03 * g, 1e-9);  // k = 80: still up
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal - 0.1, 1e-9);  // k = 81: down
+  for (int k = 82; k <= 101; ++k) h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal, 1e-9);  // k = 101: back to normal
+  for (int k = 102; k <= 201; ++k) h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.state.gap_counter, 0);  // k > 200: counter restarts
+}
+
+TEST(Reflexes, ClimbingTiltsUpAtAnObstacleAndDownAfterFrontFootLoss) {
+  Harness h;
+  h.mode = BackboneMode::kClimb;
+  for (int t = 0; t < 100; ++t) h.Tick(All(1.0), All(1.0), All(-1.0), {0.8, 0.3});
+  // n0 -> 0.8 (low-pass 0.9 for 100 ticks), tilt = min(1.5 n0, 0.5)
+  EXPECT_NEAR(h.state.climb_n0, 0.8 * (1 - std::pow(0.9, 100)), 1e-9);
+  EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal + 0.5, 1e-9);
+  // obstacle gone, front feet off the ground: the front tilts down
+  Legs fc = All(1.0);
+  fc[kR0] = fc[kL0] = 0.0;
+  for (int t = 0; t < 200; ++t) h.Tick(All(1.0), fc, All(-1.0), {0, 0});
+  EXPECT_LT(h.out.backbone, neural::kBackboneNormal - 0.3);
+}
+
+}  // namespace
+}  // namespace sarnwalk::control

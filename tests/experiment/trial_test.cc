@@ -1,0 +1,139 @@
+// Trials: open-loop walking on flat ground in every gait, determinism, elasticity under the robot,
+// bad input, and a smoke run of every course.
+#include "sarnwalk/experiment/trial.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/io/files.h"
+#include "sarnwalk/sim/course.h"
+
+namespace sarnwalk::experiment {
+namespace {
+
+const std::string& RobotXml() {
+  static const std::string xml =
+      io::ReadFile(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
+  return xml;
+}
+
+TrialResult RunOnce(const std::string& course, const std::string& gait, double duration,
+                    std::vector<std::string> course_params = {}, bool series = false) {
+  TrialParams p;
+  p.course = course;
+  p.gait = gait;
+  p.duration = duration;
+  p.course_params = std::move(course_params);
+  p.record_series = series;
+  return RunTrial(p, RobotXml());
+}
+
+// Walking thresholds on flat ground over 20 s, open loop (no feedback).
+constexpr double kWalkSeconds = 20.0;
+constexpr double kMinDistance = 0.3;       // m forward in 20 s, every gait (wave is the slowest)
+constexpr double kMaxDriftRatio = 0.4;     // |lateral drift| / distance
+constexpr double kMaxHeadingChange = 0.5;  // rad (29 deg)
+
+class FlatWalk : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FlatWalk, WalksForwardAndStraightWithoutFalling) {
+  const TrialResult r = RunOnce("flat", GetParam(), kWalkSeconds, {"length=100"});
+  std::printf(
+      "gait %-12s distance %.3f m  drift %+.3f m  heading %+.3f rad  speed %.4f m/s  "
+      "max roll %.3f pitch %.3f  rtf %.0f\n",
+      GetParam(), r.distance_m, r.lateral_drift_m, r.heading_change_rad, r.mean_speed_m_s,
+      r.max_abs_roll_rad, r.max_abs_pitch_rad, r.realtime_factor);
+  EXPECT_EQ(r.status, "ok") << r.reason;
+  EXPECT_EQ(r.warnings, 0);
+  EXPECT_FALSE(r.fell) << r.reason;
+  EXPECT_GT(r.distance_m, kMinDistance);
+  EXPECT_LT(std::abs(r.lateral_drift_m), kMaxDriftRatio * r.distance_m);
+  EXPECT_LT(std::abs(r.heading_change_rad), kMaxHeadingChange);
+  EXPECT_NEAR(r.sim_time_s, kWalkSeconds, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Gaits, FlatWalk,
+                         ::testing::Values("wave", "tetrapod", "caterpillar", "tripod"));
+
+TEST(Trial, SuccessAndTraverseTimeWhenTheGoalIsCrossed) {
+  const TrialResult r = RunOnce("flat", "tripod", 20.0, {"length=0.3"});
+  ASSERT_TRUE(r.success) << r.distance_m;
+  EXPECT_GT(r.traverse_time_s, 0.0);
+  EXPECT_LT(r.traverse_time_s, r.sim_time_s);
+  EXPECT_DOUBLE_EQ(r.goal_x, 0.3);
+  const TrialResult far = RunOnce("flat", "tripod", 2.0, {"length=50"});
+  EXPECT_FALSE(far.success);
+  EXPECT_TRUE(std::isnan(far.traverse_time_s));
+}
+
+TEST(Trial, SameSeedGivesBitIdenticalResult) {
+  const TrialResult a = RunOnce("rough", "tetrapod", 4.0, {}, true);
+  const TrialResult b = RunOnce("rough", "tetrapod", 4.0, {}, true);
+  EXPECT_EQ(a.distance_m, b.distance_m);
+  EXPECT_EQ(a.lateral_drift_m, b.lateral_drift_m);
+  EXPECT_EQ(a.max_foot_sink_m, b.max_foot_sink_m);
+  ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
+  EXPECT_EQ(a.series.rows, b.series.rows);
+  EXPECT_EQ(a.series.columns.size(), a.series.rows.front().size());
+}
+
+TEST(Trial, SeriesHasOneRowPerTickWithSensorsAndCommands) {
+  const TrialResult r = RunOnce("flat", "tetrapod", 1.0, {}, true);
+  EXPECT_EQ(static_cast<long>(r.series.rows.size()), r.ticks + 1);
+  const auto& cols = r.series.columns;
+  EXPECT_THAT(cols, ::testing::Contains("cmd_BJ"));
+  EXPECT_THAT(cols, ::testing::Contains("contact_L2"));
+  EXPECT_THAT(cols, ::testing::Contains("angle_TR0"));
+}
+
+TEST(Trial, ElasticGroundDeepensFootSink) {
+  std::map<int, TrialResult> r;
+  for (int e : {1, 5, 10})
+    r[e] = RunOnce("flat", "tetrapod", 8.0, {"elasticity=" + std::to_string(e)});
+  for (auto& [e, t] : r) {
+    std::printf("elasticity %2d  mean foot sink %.2f mm  max %.2f mm  distance %.3f m\n", e,
+                1e3 * t.mean_foot_sink_m, 1e3 * t.max_foot_sink_m, t.distance_m);
+    EXPECT_EQ(t.status, "ok") << t.reason;
+    EXPECT_FALSE(t.fell);
+  }
+  EXPECT_GT(r[5].mean_foot_sink_m, 1.5 * r[1].mean_foot_sink_m);
+  EXPECT_GT(r[10].mean_foot_sink_m, 1.5 * r[5].mean_foot_sink_m);
+  EXPECT_GT(r[10].max_foot_sink_m, 2.0 * r[1].max_foot_sink_m);
+}
+
+TEST(Trial, BadInputNamesTheValidValues) {
+  TrialParams p;
+  p.course = "moon";
+  EXPECT_THAT([&] { ValidateTrial(p); },
+              ::testing::ThrowsMessage<UserError>(::testing::HasSubstr("flat, gap")));
+  p.course = "gap";
+  p.course_params = {"width=2"};
+  EXPECT_THAT([&] { ValidateTrial(p); },
+              ::testing::ThrowsMessage<UserError>(::testing::HasSubstr("[0, 0.5] m, got 2")));
+  p.course_params = {};
+  p.gait = "gallop";
+  EXPECT_THAT([&] { ValidateTrial(p); },
+              ::testing::ThrowsMessage<UserError>(::testing::HasSubstr("tetrapod")));
+  p.gait = "tripod";
+  p.controller = "magic";
+  EXPECT_THAT([&] { ValidateTrial(p); },
+              ::testing::ThrowsMessage<UserError>(::testing::HasSubstr("open-loop")));
+}
+
+TEST(Trial, EveryCourseRunsBrieflyWithoutWarnings) {
+  for (const auto& c : sim::CourseRegistry()) {
+    const TrialResult r = RunOnce(std::string(c.name), "tetrapod", 6.0);
+    EXPECT_EQ(r.status, "ok") << c.name << ": " << r.reason;
+    EXPECT_EQ(r.warnings, 0) << c.name;
+    EXPECT_FALSE(r.fell) << c.name;
+    EXPECT_GT(r.distance_m, 0.05) << c.name;  // the CPG starts from rest: ~0.1 m in 6 s
+  }
+}
+
+}  // namespace
+}  // namespace sarnwalk::experiment

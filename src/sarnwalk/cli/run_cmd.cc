@@ -10,6 +10,7 @@
 #include "sarnwalk/cli/commands.h"
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/control/controller.h"
+#include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/experiment/recording.h"
 #include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/io/config.h"
@@ -23,7 +24,7 @@ namespace {
 struct RunArgs {
   std::string course;
   std::string controller = "open-loop";
-  std::string gait = "tetrapod";
+  std::string gait;
   double duration = 20.0;
   std::vector<std::string> params;
   std::uint64_t seed = 1;
@@ -35,7 +36,9 @@ struct RunArgs {
   double snapshot_every = 0.0;
   int width = 640, height = 480;
   std::string view = "three-quarter";
-  std::string model = "models/amos2.xml";
+  std::string robot = "models/amos2.xml";
+  std::string model;
+  std::string forward_model = "sarn";
   ConfigArgs config;
 };
 
@@ -57,11 +60,16 @@ void Run(const RunArgs& args, Context& ctx) {
   p.course_params = args.params;
   p.controller = args.controller;
   p.gait = args.gait;
+  p.forward_model = args.forward_model;
   p.duration = args.duration;
   p.seed = args.seed;
   p.record_series = !args.out.empty();
+  const std::string robot_xml = experiment::ReadRobotModel(args.robot);
+  if (p.controller == "adaptive" && p.forward_model != "none") {
+    p.models = experiment::LoadOrTrainModels(
+        p.forward_model, args.model, robot_xml, [](const std::string& s) { std::cerr << s << "\n"; });
+  }
   experiment::ValidateTrial(p);  // bad input fails here, before anything is written
-  const std::string robot_xml = experiment::ReadRobotModel(args.model);
 
   experiment::RecordingParams rec;
   rec.video = args.video;
@@ -74,7 +82,8 @@ void Run(const RunArgs& args, Context& ctx) {
   rec.view = args.view == "side"    ? sim::kSideView
              : args.view == "front" ? sim::kFrontView
                                     : sim::kThreeQuarterView;
-  rec.label = p.course + " / " + p.controller + " / " + p.gait;
+  rec.label = p.course + " / " + p.controller + " / " +
+              (p.gait.empty() ? std::string(experiment::DefaultsOf(p.course).gait) : p.gait);
   experiment::TrialRecorder recorder(rec);
 
   experiment::TrialHooks hooks;
@@ -116,7 +125,10 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
       ->required();
   sub->add_option("--controller", args->controller, "controller: " + control::ControllerNames())
       ->capture_default_str();
-  sub->add_option("--gait", args->gait, "gait: " + neural::GaitNames())->capture_default_str();
+  sub->add_option("--gait", args->gait,
+                  "gait: " + neural::GaitNames() +
+                      " (default: the course's: gap caterpillar, rough tetrapod, obstacle and "
+                      "stairs wave, flat tetrapod)");
   sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
       ->capture_default_str();
   sub->add_option("--param", args->params, "course parameter name=value (repeatable)")->take_all();
@@ -137,7 +149,14 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--view", args->view, "camera view")
       ->check(CLI::IsMember({"three-quarter", "side", "front"}))
       ->capture_default_str();
-  sub->add_option("--model", args->model, "robot model file")->capture_default_str();
+  sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
+  sub->add_option("--model", args->model,
+                  "trained forward models (sarnwalk train); default: the cached default training "
+                  "run, trained first if there is none");
+  sub->add_option("--forward-model", args->forward_model,
+                  "forward model of the adaptive controller; none = the control condition")
+      ->check(CLI::IsMember({"sarn", "adaptive-neuron", "none"}))
+      ->capture_default_str();
   AddConfigOptions(sub, args->config);
   sub->callback([args, &ctx] { Run(*args, ctx); });
 }

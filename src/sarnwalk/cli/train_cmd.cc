@@ -21,7 +21,7 @@ namespace {
 struct TrainArgs {
   std::string out = "runs/train";
   std::string forward_model = "sarn";
-  std::string model = "models/amos2.xml";
+  std::string robot = "models/amos2.xml";
   ConfigArgs config;
 };
 
@@ -29,7 +29,7 @@ void Train(const TrainArgs& args, Context& ctx) {
   experiment::TrainingParams p;
   p.forward_model = args.forward_model;
   io::Configure(p, args.config.file, args.config.sets);
-  const std::string robot_xml = experiment::ReadRobotModel(args.model);
+  const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   experiment::TrainingProgress progress;
   if (tty) {
@@ -81,7 +81,7 @@ void AddTrainCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--forward-model", args->forward_model, "forward model to train")
       ->check(CLI::IsMember({"sarn", "adaptive-neuron"}))
       ->capture_default_str();
-  sub->add_option("--model", args->model, "robot model file (MJCF)")->capture_default_str();
+  sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
   AddConfigOptions(sub, args->config);
   sub->callback([args, &ctx] { Train(*args, ctx); });
 }

@@ -24,11 +24,13 @@ int GaitSlot(std::string_view gait) {
                   std::string(gait) + "'");
 }
 
-AdaptiveController::AdaptiveController(const ControllerConfig& config, const AdaptiveParams& params,
-                                       const LegModels* models)
-    : params_(params), mode_(ParseBackboneMode(params.reflex.backbone)),
+AdaptiveController::AdaptiveController(const ControllerConfig& config)
+    : params_(config), mode_(ParseBackboneMode(config.reflex.backbone)),
       network_(NetworkParams(config)) {
-  Validate(params_);
+  Validate(params_.reflex);
+  Validate(params_.gap);
+  Validate(params_.climb);
+  const LegModels* models = config.forward_models;
   if (models != nullptr && (*models)[0]) {
     const int slot = GaitSlot(config.gait);
     for (int i = 0; i < kNumLegs; ++i) {

@@ -21,22 +21,6 @@
 
 namespace sarnwalk::control {
 
-struct AdaptiveParams {
-  int warmup_ticks = 100;  // ticks before the reflexes act (the reservoirs settle first)
-  ReflexParams reflex;
-  GapParams gap;
-  ClimbParams climb;
-
-  template <class V>
-  void Visit(V& v) {
-    v("warmup_ticks", warmup_ticks, {.unit = "ticks", .lo = 0, .hi = 1000000,
-                                     .doc = "ticks before the reflexes act"});
-    v.Section("reflex", reflex);
-    v.Section("gap", gap);
-    v.Section("climb", climb);
-  }
-};
-
 using forward_model::LegModels;
 
 // the gait slot of a gait name: wave 0, tetrapod 1, caterpillar 2; throws UserError for others.
@@ -44,10 +28,9 @@ int GaitSlot(std::string_view gait);
 
 class AdaptiveController final : public Controller {
  public:
-  // `models` may hold nullptrs only all together (the control condition); each model is cloned.
+  // config.forward_models may be nullptr (the control condition); each model is cloned.
   // Throws UserError for an unknown gait, direction or backbone mode.
-  AdaptiveController(const ControllerConfig& config, const AdaptiveParams& params,
-                     const LegModels* models);
+  explicit AdaptiveController(const ControllerConfig& config);
 
   std::string_view name() const override { return "adaptive"; }
   void Reset() override;
@@ -60,7 +43,7 @@ class AdaptiveController final : public Controller {
   bool has_forward_models() const { return static_cast<bool>(models_[0]); }
 
  private:
-  AdaptiveParams params_;
+  ControllerConfig params_;
   BackboneMode mode_;
   neural::LocomotionNetwork network_;
   LegModels models_;

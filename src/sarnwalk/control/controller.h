@@ -13,6 +13,8 @@
 
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
+#include "sarnwalk/control/reflexes.h"
+#include "sarnwalk/forward_model/forward_model.h"
 
 namespace sarnwalk::control {
 
@@ -21,6 +23,13 @@ struct ControllerConfig {
   std::string gait = "tetrapod";      // gait of the table in neural/gaits.h (sets the CPG's MI)
   std::string direction = "forward";  // walking direction (VRN inputs)
   double control_period = 0.0372;     // s per control tick
+  // for the adaptive controller: the trained forward models of the six legs (nullptr = none, the
+  // control condition) and its reflex parameters (not in the field list: set by the trial)
+  const forward_model::LegModels* forward_models = nullptr;
+  int warmup_ticks = 100;  // ticks before the reflexes act (the reservoirs settle first)
+  ReflexParams reflex;
+  GapParams gap;
+  ClimbParams climb;
 
   template <class V>
   void Visit(V& v) {

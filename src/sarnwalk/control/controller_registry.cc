@@ -1,6 +1,7 @@
 // The controller list: one line per controller (STYLE.md item 11).
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/control/controller.h"
+#include "sarnwalk/control/adaptive_controller.h"
 #include "sarnwalk/control/open_loop_controller.h"
 
 namespace sarnwalk::control {
@@ -16,6 +17,8 @@ std::unique_ptr<Controller> Make(const ControllerConfig& config) {
 const std::vector<ControllerEntry>& ControllerRegistry() {
   static const std::vector<ControllerEntry> kControllers = {
       {"open-loop", "CPG gait player without feedback", &Make<OpenLoopController>},
+      {"adaptive", "CPG network with forward models and searching, elevation, backbone reflexes",
+       &Make<AdaptiveController>},
   };
   return kControllers;
 }

@@ -21,9 +21,26 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 control::ControllerConfig ControllerConfigOf(const TrialParams& p) {
+  const CourseDefaults& d = DefaultsOf(p.course);
   control::ControllerConfig c;
-  c.gait = p.gait;
+  c.gait = p.gait.empty() ? std::string(d.gait) : p.gait;
   c.control_period = p.sim.control_period;
+  c.warmup_ticks = p.warmup_ticks;
+  c.reflex = p.reflex;
+  c.reflex.backbone = p.backbone == "auto" ? std::string(d.backbone) : p.backbone;
+  c.gap = p.gap;
+  c.climb = p.climb;
+  if (p.controller == "adaptive" && p.forward_model != "none") {
+    if (!p.models) {
+      throw UserError("the adaptive controller needs trained forward models (--model FILE), or "
+                      "--forward-model none for the control condition");
+    }
+    if ((*p.models)[0]->name() != p.forward_model) {
+      throw UserError("the forward models are of kind '" + std::string((*p.models)[0]->name()) +
+                      "', but --forward-model is '" + p.forward_model + "'");
+    }
+    c.forward_models = p.models.get();
+  }
   return c;
 }
 
@@ -42,6 +59,13 @@ void AppendRow(const SensorFrame& s, const MotorCommand& cmd, std::vector<double
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 }  // namespace
+
+const CourseDefaults& DefaultsOf(std::string_view course) {
+  for (const auto& d : kCourseDefaults) {
+    if (d.course == course) return d;
+  }
+  return kCourseDefaults[0];
+}
 
 std::vector<std::string> SeriesColumns() {
   std::vector<std::string> c = {"time_s", "x", "y", "z", "roll", "pitch", "yaw"};
@@ -179,7 +203,12 @@ std::string SummaryJson(const TrialParams& params, const TrialResult& r) {
   }
   j["course_params"] = cp;
   j["controller"] = params.controller;
-  j["gait"] = params.gait;
+  j["gait"] = params.gait.empty() ? std::string(DefaultsOf(params.course).gait) : params.gait;
+  if (params.controller == "adaptive") {
+    j["forward_model"] = params.forward_model;
+    j["backbone"] = params.backbone == "auto" ? std::string(DefaultsOf(params.course).backbone)
+                                              : params.backbone;
+  }
   j["duration_s"] = params.duration;
   j["seed"] = params.seed;
   j["status"] = r.status;

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "sarnwalk/control/reflexes.h"
+#include "sarnwalk/forward_model/forward_model.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/sim/simulation.h"
 
@@ -32,13 +34,22 @@ struct TrialParams {
   std::string course = "flat";             // course name (sim/course.h)
   std::vector<std::string> course_params;  // "name=value" course parameters
   std::string controller = "open-loop";    // controller name (control/controller.h)
-  std::string gait = "tetrapod";           // gait name (neural/gaits.h)
+  std::string gait;                        // gait name (neural/gaits.h); "" = the course's default
   double duration = 20.0;                  // s of simulated time
   std::uint64_t seed = 1;                  // random terrain (and any other randomness)
   bool record_series = false;              // keep the per-tick time series
   double fall_tilt_deg = 60.0;             // deg, |roll| or |pitch| beyond it is a fall
   double fall_drop = 0.07;                 // m, body drop below its start height that is a fall
   sim::SimParams sim;                      // physics timing
+  // the adaptive controller (control/adaptive_controller.h)
+  std::string forward_model = "sarn";  // sarn, adaptive-neuron or none (the control condition)
+  std::string backbone = "auto";       // auto (the course's default), none, gap, climb
+  int warmup_ticks = 100;              // ticks before the reflexes act
+  control::ReflexParams reflex;
+  control::GapParams gap;
+  control::ClimbParams climb;
+  // the trained forward models (not a field: loaded by the caller, see model_cache.h)
+  std::shared_ptr<const forward_model::LegModels> models;
 
   template <class V>
   void Visit(V& v) {
@@ -61,8 +72,31 @@ struct TrialParams {
        .hi = 10.0,
        .doc = "body drop below its start height that counts as a fall"});
     v.Section("sim", sim);
+    v("forward_model", forward_model, {.doc = "forward model of the adaptive controller",
+                                       .choices = {"sarn", "adaptive-neuron", "none"}});
+    v("backbone", backbone, {.doc = "backbone control of the adaptive controller",
+                             .choices = {"auto", "none", "gap", "climb"}});
+    v("warmup_ticks", warmup_ticks, {.unit = "ticks", .lo = 0, .hi = 1000000,
+                                     .doc = "ticks before the reflexes act"});
+    v.Section("reflex", reflex);
+    v.Section("gap", gap);
+    v.Section("climb", climb);
   }
 };
+
+// the paper's choice per course (section 4.2): the gait and the backbone control.
+struct CourseDefaults {
+  std::string_view course, gait, backbone;
+};
+inline constexpr std::array<CourseDefaults, 5> kCourseDefaults = {{
+    {"flat", "tetrapod", "none"},
+    {"gap", "caterpillar", "gap"},      // caterpillar crosses gaps best; backbone tilts over the gap
+    {"rough", "tetrapod", "none"},      // tetrapod for uneven terrain, no backbone control
+    {"obstacle", "wave", "climb"},      // slow wave and reactive backbone control for climbing
+    {"stairs", "wave", "climb"},
+}};
+// the defaults of a course (flat's for a course without an entry).
+const CourseDefaults& DefaultsOf(std::string_view course);
 
 struct TrialResult {
   std::string status = "ok";        // "ok" or "unstable"

@@ -1,0 +1,44 @@
+#include "sarnwalk/experiment/model_cache.h"
+
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/forward_model/model_file.h"
+#include "sarnwalk/io/files.h"
+
+namespace sarnwalk::experiment {
+
+std::filesystem::path DefaultModelPath(const std::string& kind) {
+  return std::filesystem::path("runs") / "cache" / ("forward_models_" + kind + ".txt");
+}
+
+std::shared_ptr<const forward_model::LegModels> LoadOrTrainModels(
+    const std::string& kind, const std::string& path, const std::string& robot_xml,
+    const std::function<void(const std::string&)>& say, const TrainingProgress& progress) {
+  auto tell = [&](const std::string& s) {
+    if (say) say(s);
+  };
+  std::filesystem::path file = path;
+  if (file.empty()) {
+    file = DefaultModelPath(kind);
+    if (!std::filesystem::exists(file)) {
+      tell("no cached " + kind + " forward models at " + file.string() +
+           ": training them first (sarnwalk train)");
+      TrainingParams p;
+      p.forward_model = kind;
+      TrainingResult r = TrainForwardModels(p, robot_xml, progress);
+      if (r.status != "ok") throw UserError("training the forward models failed: " + r.reason);
+      io::WriteFileAtomic(file, forward_model::SerializeLegModels(r.models));
+      tell("wrote " + file.string());
+    } else {
+      tell("using cached " + kind + " forward models " + file.string());
+    }
+  }
+  auto models = std::make_shared<forward_model::LegModels>(
+      forward_model::DeserializeLegModels(io::ReadFile(file), file.string()));
+  if ((*models)[0]->name() != kind) {
+    throw UserError(file.string() + " holds '" + std::string((*models)[0]->name()) +
+                    "' forward models, not '" + kind + "'");
+  }
+  return models;
+}
+
+}  // namespace sarnwalk::experiment

@@ -1,10 +1,25 @@
 #!/usr/bin/env bash
-# The main job behind `make run`: a short CPG demo for each gait of the gait table.
+# The main job behind `make run`:
+#   1. train the six SARN forward models on flat ground (paper section 4.1) -> OUT/train
+#   2. make them the cached default models of `sarnwalk run` / `sarnwalk experiment`
+#   3. run every default course 10 times with the forward models and without (the control
+#      condition) -> OUT/behaviours, and print the table of successes and traverse times.
 set -euo pipefail
 bin=$1
 out=${2:-runs}
-mkdir -p "$out"
-for gait in wave tetrapod caterpillar tripod; do
-  "$bin" cpg --gait "$gait" --steps 600 --out "$out/cpg_$gait.csv"
-done
-echo "CPG time series are in $out/ (columns: step, time_s, cpg_o1, cpg_o2, pcpg_1, pcpg_2, TR0 ... BJ)"
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+
+"$bin" train --out "$out/train" > /dev/null
+if "$python" tools/plot_training.py "$out/train" 2> /dev/null; then
+  echo "wrote $out/train/training.png"
+fi
+mkdir -p runs/cache
+cp "$out/train/forward_models.txt" runs/cache/forward_models_sarn.txt
+
+echo
+echo "== every default course, 10 trials each, with the SARN forward models and without"
+"$bin" experiment behaviours --out "$out/behaviours"
+echo
+echo "outputs: $out/train (forward_models.txt, training.csv, summary.json, training.png),"
+echo "         $out/behaviours (trials.csv, conditions.json, records/, plot.png)"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/user_error.h"
+
 #include "sarnwalk/common/rng.h"
 
 namespace sarnwalk {
@@ -31,14 +33,7 @@ struct Outer {
   }
 };
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(Params, FlattenGivesDottedPathsInOrder) {
   Outer o;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/user_error.h"
+
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/forward_model/adaptive_neuron.h"
 #include "sarnwalk/forward_model/sarn_forward_model.h"
@@ -66,12 +68,7 @@ TEST(ModelFile, AdaptiveNeuronRoundTripIsExact) {
 }
 
 std::string ErrorOf(std::string_view text) {
-  try {
-    DeserializeLegModels(text, "m.txt");
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::ErrorOf([&] { DeserializeLegModels(text, "m.txt"); });
 }
 
 TEST(ModelFile, CorruptTruncatedAndForeignFilesAreClearErrors) {

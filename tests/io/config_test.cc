@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/user_error.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -19,14 +21,7 @@ struct Config {
   }
 };
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ErrorOf;
 
 TEST(Config, LoadsTomlIntoTheFields) {
   Config c;

@@ -28,5 +28,6 @@ void AddCoursesCommand(CLI::App& app, Context& ctx);
 void AddRunCommand(CLI::App& app, Context& ctx);
 void AddReservoirBenchCommand(CLI::App& app, Context& ctx);
 void AddTrainCommand(CLI::App& app, Context& ctx);
+void AddExperimentCommand(CLI::App& app, Context& ctx);
 
 }  // namespace sarnwalk::cli

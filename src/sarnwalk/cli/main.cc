@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   cli::AddRunCommand(app, ctx);
   cli::AddReservoirBenchCommand(app, ctx);
   cli::AddTrainCommand(app, ctx);
+  cli::AddExperimentCommand(app, ctx);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -167,6 +167,7 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
     if (!r.success && frame.body_position[0] >= world.goal_x) {
       r.success = true;
       r.traverse_time_s = frame.time;
+      if (params.stop_at_goal) break;
     }
   }
 

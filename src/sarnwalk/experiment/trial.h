@@ -38,6 +38,7 @@ struct TrialParams {
   double duration = 20.0;                  // s of simulated time
   std::uint64_t seed = 1;                  // random terrain (and any other randomness)
   bool record_series = false;              // keep the per-tick time series
+  bool stop_at_goal = false;               // end the trial when the goal line is crossed
   double fall_tilt_deg = 60.0;             // deg, |roll| or |pitch| beyond it is a fall
   double fall_drop = 0.07;                 // m, body drop below its start height that is a fall
   sim::SimParams sim;                      // physics timing
@@ -64,6 +65,7 @@ struct TrialParams {
        .doc = "simulated time of the trial"});
     v("seed", seed, {.unit = "", .doc = "seed of the random terrain"});
     v("record_series", record_series, {.unit = "", .doc = "keep the per-tick time series"});
+    v("stop_at_goal", stop_at_goal, {.doc = "end the trial when the goal line is crossed"});
     v("fall_tilt_deg", fall_tilt_deg,
       {.unit = "deg", .lo = 10.0, .hi = 180.0, .doc = "roll or pitch beyond it counts as a fall"});
     v("fall_drop", fall_drop,

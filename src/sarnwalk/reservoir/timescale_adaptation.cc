@@ -36,14 +36,18 @@ TimescaleAdapter::TimescaleAdapter(const TimescaleParams& params, int units) : p
   dir_.setOnes(units);
 }
 
-void TimescaleAdapter::StartWindow() {
-  have_prev_ = false;
+void TimescaleAdapter::ClearSums() {
   count_ = 0;
   s0_.setZero();
   s1_.setZero();
   s00_.setZero();
   s11_.setZero();
   s01_.setZero();
+}
+
+void TimescaleAdapter::StartWindow() {
+  have_prev_ = false;
+  ClearSums();
 }
 
 void TimescaleAdapter::Observe(Reservoir& reservoir, bool adapt) {
@@ -71,12 +75,7 @@ void TimescaleAdapter::Observe(Reservoir& reservoir, bool adapt) {
     ais_(i) = a;
   }
   ++windows_;
-  count_ = 0;
-  s0_.setZero();
-  s1_.setZero();
-  s00_.setZero();
-  s11_.setZero();
-  s01_.setZero();
+  ClearSums();
 }
 
 }  // namespace sarnwalk::reservoir

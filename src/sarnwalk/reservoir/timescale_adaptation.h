@@ -55,6 +55,8 @@ class TimescaleAdapter {
   int windows() const { return windows_; }             // full windows seen
 
  private:
+  // zeroes the window sums and the sample count.
+  void ClearSums();
   TimescaleParams params_;
   Eigen::VectorXd prev_r_, s0_, s1_, s00_, s11_, s01_;  // window sums (N each)
   Eigen::VectorXd ais_, dir_;

@@ -1,0 +1,129 @@
+// `sarnwalk experiment NAME`: one of the paper's experiments as a sweep of trials (parallel,
+// seeded, recorded per trial); prints the conditions and writes trials.csv, conditions.json, the
+// per-trial records and a plot.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "sarnwalk/cli/commands.h"
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/experiment/model_cache.h"
+#include "sarnwalk/io/config.h"
+#include "sarnwalk/io/files.h"
+
+namespace sarnwalk::cli {
+namespace {
+
+struct ExperimentArgs {
+  std::string name;
+  experiment::ExperimentParams params;
+  std::string out;
+  std::string format = "text";
+  std::string robot = "models/amos2.xml";
+  bool plot = true;
+};
+
+std::string ConditionsText(const experiment::ExperimentResult& r) {
+  std::string out;
+  char buf[256];
+  for (const auto& c : r.conditions) {
+    std::string label;
+    for (const auto& [k, v] : c.labels) label += k + "=" + v + "  ";
+    std::snprintf(buf, sizeof buf, "%-48s %3d / %-3d succeeded   mean time %8.1f s  sd %7.1f s%s\n",
+                  label.c_str(), c.successes, c.trials, c.mean_time_s, c.sd_time_s,
+                  c.errors ? ("   (" + std::to_string(c.errors) + " errors)").c_str() : "");
+    out += buf;
+  }
+  return out;
+}
+
+// runs tools/plot_experiment.py (next to the build folder, or in the working directory) if Python
+// with matplotlib is there; says so if not.
+void Plot(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  fs::path script = "tools/plot_experiment.py";
+  if (!fs::exists(script) && !ec) script = exe.parent_path().parent_path() / script;
+  const char* python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = std::string(python) + " '" + script.string() + "' '" + dir.string() +
+                          "' > /dev/null 2>&1";
+  if (fs::exists(script) && std::system(cmd.c_str()) == 0) {
+    std::cerr << "wrote " << (dir / "plot.png").string() << "\n";
+  } else {
+    std::cerr << "no plot: needs python3 with matplotlib (python3-matplotlib) and " << script.string()
+              << "\n";
+  }
+}
+
+void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
+  const auto& entry = experiment::FindExperiment(args.name);
+  Validate(args.params);
+  const std::string robot_xml = experiment::ReadRobotModel(args.robot);
+  std::map<std::string, std::shared_ptr<const forward_model::LegModels>> cache;
+  const experiment::ModelProvider models = [&](const std::string& kind) {
+    auto& m = cache[kind];
+    if (!m) {
+      m = experiment::LoadOrTrainModels(kind, "", robot_xml,
+                                        [](const std::string& s) { std::cerr << s << "\n"; });
+    }
+    return m;
+  };
+  const std::filesystem::path dir =
+      args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
+                       : std::filesystem::path(args.out);
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  std::function<void(int, int)> progress;
+  if (tty) {
+    progress = [](int done, int total) {
+      std::fprintf(stderr, "\r  %d / %d trials", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+  }
+  std::cerr << "running " << args.name << " on " << experiment::EffectiveJobs(args.params.jobs)
+            << " threads; records in " << (dir / "records").string() << "\n";
+  const auto result = experiment::RunExperiment(entry, args.params, models, robot_xml,
+                                                dir / "records", progress);
+  const std::string json = experiment::ConditionsJson(result);
+  io::WriteFileAtomic(dir / "trials.csv", experiment::TrialsCsv(result));
+  io::WriteFileAtomic(dir / "conditions.json", json);
+  std::cerr << "wrote " << (dir / "trials.csv").string() << ", " << (dir / "conditions.json").string()
+            << "\n";
+  if (args.plot) Plot(dir);
+  std::cout << (args.format == "json" ? json : ConditionsText(result));
+  ctx.exit_code = 0;
+}
+
+}  // namespace
+
+void AddExperimentCommand(CLI::App& app, Context& ctx) {
+  auto args = std::make_shared<ExperimentArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "experiment", "run one of the paper's experiments as a sweep of trials: " +
+                        experiment::ExperimentNames());
+  sub->add_option("name", args->name, "experiment: " + experiment::ExperimentNames())->required();
+  sub->add_option("--trials", args->params.trials, "trials per condition (seeds 1..N)")
+      ->capture_default_str();
+  sub->add_option("--jobs", args->params.jobs, "worker threads (0 = all cores)")
+      ->capture_default_str();
+  sub->add_option("--duration", args->params.duration,
+                  "simulated time per trial, s (0 = the experiment's default)")
+      ->capture_default_str();
+  sub->add_option("--out", args->out, "output folder (default: runs/experiment-NAME)");
+  sub->add_option("--format", args->format, "output format")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
+  sub->add_flag("!--no-plot", args->plot, "do not write plot.png");
+  sub->callback([args, &ctx] { RunExperimentCmd(*args, ctx); });
+}
+
+}  // namespace sarnwalk::cli

@@ -1,0 +1,197 @@
+#include "sarnwalk/experiment/experiments.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "sarnwalk/common/error.h"
+
+namespace sarnwalk::experiment {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
+                          double duration, const ModelProvider& models) {
+  TrialParams p;
+  p.course = course;
+  p.controller = "adaptive";
+  p.forward_model = forward_model;
+  p.seed = static_cast<std::uint64_t>(seed);
+  p.duration = duration;
+  p.stop_at_goal = true;
+  if (forward_model != "none") p.models = models(forward_model);
+  return p;
+}
+
+std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelProvider& models) {
+  struct CourseRun {
+    const char* course;
+    double duration;  // s, default
+  };
+  const CourseRun runs[] = {{"gap", 120}, {"rough", 120}, {"obstacle", 120}, {"stairs", 150},
+                            {"flat", 60}};
+  std::vector<SweepTrial> out;
+  for (const auto& run : runs) {
+    for (const char* fm : {"sarn", "none"}) {
+      for (int seed = 1; seed <= e.trials; ++seed) {
+        SweepTrial t;
+        t.id = std::string(run.course) + "_" + fm + "_" + std::to_string(seed);
+        t.labels = {{"course", run.course}, {"forward_model", fm}};
+        t.params = AdaptiveTrial(run.course, fm, seed, e.duration > 0 ? e.duration : run.duration,
+                                 models);
+        out.push_back(std::move(t));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvider& models) {
+  std::vector<SweepTrial> out;
+  for (const char* fm : {"sarn", "adaptive-neuron"}) {
+    for (const char* elasticity : {"1", "5", "10"}) {
+      for (int seed = 1; seed <= e.trials; ++seed) {
+        SweepTrial t;
+        t.id = std::string("rough_") + fm + "_e" + elasticity + "_" + std::to_string(seed);
+        t.labels = {{"forward_model", fm}, {"elasticity", elasticity}};
+        t.params = AdaptiveTrial("rough", fm, seed, e.duration > 0 ? e.duration : 300, models);
+        t.params.gait = "tetrapod";
+        t.params.course_params = {"max_height=0.08", std::string("elasticity=") + elasticity};
+        out.push_back(std::move(t));
+      }
+    }
+  }
+  return out;
+}
+
+double Json(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
+}
+
+}  // namespace
+
+const std::vector<ExperimentEntry>& ExperimentRegistry() {
+  static const std::vector<ExperimentEntry> kExperiments = {
+      {"behaviours", "every default course with the SARN forward models and without (issue 5)",
+       {"course", "forward_model"}, &PlanBehaviours},
+      {"elastic-terrain",
+       "uneven terrain at elasticity 1, 5, 10: SARN vs adaptive-neuron forward models (Fig. 9)",
+       {"forward_model", "elasticity"}, &PlanElastic},
+  };
+  return kExperiments;
+}
+
+std::string ExperimentNames() {
+  std::string s;
+  for (const auto& e : ExperimentRegistry()) s += (s.empty() ? "" : ", ") + std::string(e.name);
+  return s;
+}
+
+const ExperimentEntry& FindExperiment(std::string_view name) {
+  for (const auto& e : ExperimentRegistry()) {
+    if (e.name == name) return e;
+  }
+  throw UserError("unknown experiment '" + std::string(name) + "'; valid: " + ExperimentNames());
+}
+
+ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
+                               const ModelProvider& models, const std::string& robot_xml,
+                               const std::filesystem::path& records,
+                               const std::function<void(int, int)>& progress) {
+  ExperimentParams p = params;
+  Validate(p);
+  const std::vector<SweepTrial> plan = experiment.plan(p, models);
+  for (const auto& t : plan) ValidateTrial(t.params);  // bad input fails before any trial runs
+  ExperimentResult result;
+  result.name = std::string(experiment.name);
+  result.records = RunSweep(plan, robot_xml, p.jobs, records, progress);
+
+  std::map<std::vector<std::string>, size_t> index;
+  std::vector<std::vector<double>> times;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    std::vector<std::string> key;
+    for (auto label : experiment.group_by) key.push_back(plan[i].labels.at(std::string(label)));
+    auto [it, fresh] = index.try_emplace(key, result.conditions.size());
+    if (fresh) {
+      ConditionSummary c;
+      for (size_t k = 0; k < key.size(); ++k) c.labels.emplace_back(experiment.group_by[k], key[k]);
+      result.conditions.push_back(c);
+      times.emplace_back();
+    }
+    ConditionSummary& c = result.conditions[it->second];
+    const nlohmann::json& s = result.records[i].summary;
+    ++c.trials;
+    const std::string status = s.value("status", "error");
+    if (status == "error" || status == "unstable") ++c.errors;
+    if (s.value("success", false)) {
+      ++c.successes;
+      times[it->second].push_back(Json(s, "traverse_time_s"));
+    }
+  }
+  for (size_t k = 0; k < result.conditions.size(); ++k) {
+    const auto& t = times[k];
+    double mean = 0, var = 0;
+    for (double v : t) mean += v / static_cast<double>(t.size());
+    for (double v : t) var += (v - mean) * (v - mean);
+    result.conditions[k].mean_time_s = t.empty() ? kNaN : mean;
+    result.conditions[k].sd_time_s = t.size() < 2 ? kNaN : std::sqrt(var / static_cast<double>(t.size() - 1));
+  }
+  return result;
+}
+
+std::string TrialsCsv(const ExperimentResult& result) {
+  std::string out = "id";
+  std::vector<std::string> labels;
+  if (!result.records.empty()) {
+    for (const auto& [k, v] : result.records[0].summary["labels"].items()) labels.push_back(k);
+  }
+  for (const auto& l : labels) out += "," + l;
+  out += ",seed,status,success,traverse_time_s,distance_m,fell,reason\n";
+  for (const auto& r : result.records) {
+    const auto& s = r.summary;
+    out += r.id;
+    for (const auto& l : labels) out += "," + s["labels"].value(l, "");
+    auto num = [&](const char* key) {
+      const double v = Json(s, key);
+      return std::isfinite(v) ? FormatNumber(v) : std::string();
+    };
+    std::string reason = s.value("reason", "");
+    for (char& ch : reason) {
+      if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
+    }
+    out += "," + num("seed") + "," + s.value("status", "error") + "," +
+           (s.value("success", false) ? "1" : "0") + "," + num("traverse_time_s") + "," +
+           num("distance_m") + "," + (s.value("fell", false) ? "1" : "0") + "," + reason + "\n";
+  }
+  return out;
+}
+
+std::string ConditionsJson(const ExperimentResult& result) {
+  const bool elastic = result.name == "elastic-terrain";
+  nlohmann::json conditions = nlohmann::json::array();
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  for (const auto& c : result.conditions) {
+    nlohmann::json j;
+    for (const auto& [k, v] : c.labels) {
+      if (k == "elasticity") {
+        j[k] = std::stod(v);
+      } else {
+        j[k] = v;
+      }
+    }
+    j["trials"] = c.trials;
+    j["successes"] = c.successes;
+    if (elastic) {
+      j["mean_success_time_s"] = number(c.mean_time_s);
+      j["sd_success_time_s"] = number(c.sd_time_s);
+    } else {
+      j["mean_traverse_time_s"] = number(c.mean_time_s);
+    }
+    j["errors"] = c.errors;
+    conditions.push_back(j);
+  }
+  return nlohmann::json{{"experiment", result.name}, {"conditions", conditions}}.dump(2) + "\n";
+}
+
+}  // namespace sarnwalk::experiment

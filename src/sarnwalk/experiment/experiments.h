@@ -1,0 +1,82 @@
+#pragma once
+// The paper's experiments as named sweeps (STYLE.md item 11: one list, looked up by name):
+//
+//   behaviours       every default course (gap, rough, obstacle, stairs, flat), N trials each
+//                    (seeds 1..N), with the SARN forward models and with none (the control
+//                    condition: the same CPG network, no forward-model reflexes); issue 5.
+//   elastic-terrain  uneven terrain with 0.08 m blocks at elasticity 1, 5 and 10, tetrapod gait,
+//                    N trials each with the SARN and the adaptive-neuron forward models
+//                    (paper Fig. 9); success time = time to cross the uneven region.
+//
+// Each trial stops at its goal line (stop_at_goal). Conditions are summarized as trials,
+// successes and the mean and standard deviation of the success time over successful trials.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sarnwalk/experiment/sweep.h"
+#include "sarnwalk/forward_model/forward_model.h"
+
+namespace sarnwalk::experiment {
+
+struct ExperimentParams {
+  int trials = 10;        // seeds 1..trials per condition
+  int jobs = 0;           // worker threads, 0 = all cores
+  double duration = 0.0;  // s per trial; 0 = the experiment's default
+
+  template <class V>
+  void Visit(V& v) {
+    v("trials", trials, {.lo = 1, .hi = 10000, .doc = "trials per condition (seeds 1..N)"});
+    v("jobs", jobs, {.lo = 0, .hi = 1024, .doc = "worker threads (0 = all cores)"});
+    v("duration", duration, {.unit = "s", .lo = 0.0, .hi = 3600.0,
+                             .doc = "simulated time per trial (0 = the experiment's default)"});
+  }
+};
+
+struct ConditionSummary {
+  std::vector<std::pair<std::string, std::string>> labels;  // the condition's labels, in order
+  int trials = 0;
+  int successes = 0;
+  int errors = 0;                 // trials that ended with status "error" or "unstable"
+  double mean_time_s = 0;         // mean success time over successful trials (NaN if none)
+  double sd_time_s = 0;           // sample standard deviation (NaN if fewer than 2)
+};
+
+struct ExperimentResult {
+  std::string name;
+  std::vector<SweepRecord> records;
+  std::vector<ConditionSummary> conditions;
+};
+
+// provides the forward models of a kind ("sarn", "adaptive-neuron").
+using ModelProvider =
+    std::function<std::shared_ptr<const forward_model::LegModels>(const std::string& kind)>;
+
+struct ExperimentEntry {
+  std::string_view name;
+  std::string_view doc;
+  std::vector<std::string_view> group_by;  // labels that define a condition
+  std::vector<SweepTrial> (*plan)(const ExperimentParams&, const ModelProvider&);
+};
+
+const std::vector<ExperimentEntry>& ExperimentRegistry();
+std::string ExperimentNames();
+// throws UserError listing the valid names.
+const ExperimentEntry& FindExperiment(std::string_view name);
+
+// plans, runs (records under `records`, may be empty) and summarizes an experiment.
+ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
+                               const ModelProvider& models, const std::string& robot_xml,
+                               const std::filesystem::path& records,
+                               const std::function<void(int, int)>& progress = {});
+
+// CSV of all trials: id, the labels, seed, status, success, traverse_time_s, distance_m, fell,
+// reason.
+std::string TrialsCsv(const ExperimentResult& result);
+// {"experiment": name, "conditions": [{labels..., "trials", "successes", ...}]}; the time fields
+// are named as in the issue (mean_traverse_time_s for behaviours; mean_success_time_s and
+// sd_success_time_s for elastic-terrain).
+std::string ConditionsJson(const ExperimentResult& result);
+
+}  // namespace sarnwalk::experiment

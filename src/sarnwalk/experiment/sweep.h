@@ -1,0 +1,44 @@
+#pragma once
+// A sweep runs many independent trials (STYLE.md item 12: a sweep never loses a trial):
+//   - trials run on `jobs` threads; each trial is seeded by its parameters alone, so results do not
+//     depend on the number of jobs or the order in which threads finish;
+//   - each trial writes its own record <records>/<id>.json atomically (its summary, see
+//     trial.h SummaryJson, plus the id and its labels);
+//   - a failed trial (bad parameters, instability, fall) is recorded with its status and reason,
+//     never re-raised; the other trials go on;
+//   - a rerun with the same records folder skips the trials whose record exists and was made with
+//     the same parameters.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sarnwalk/experiment/trial.h"
+
+namespace sarnwalk::experiment {
+
+struct SweepTrial {
+  std::string id;                             // unique within the sweep, usable as a file name
+  std::map<std::string, std::string> labels;  // e.g. course, forward_model, elasticity
+  TrialParams params;
+};
+
+struct SweepRecord {
+  std::string id;
+  nlohmann::json summary;  // SummaryJson fields plus "id", "labels"; "status" "error" if it threw
+  bool reused = false;     // taken from an existing record
+};
+
+// number of worker threads for `jobs` (0 = all cores).
+int EffectiveJobs(int jobs);
+
+// runs every trial; `records` may be empty (no records, no reuse). `progress(done, total)` is
+// called from worker threads (serialized). Returns the records in the order of `trials`.
+std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
+                                  int jobs, const std::filesystem::path& records,
+                                  const std::function<void(int, int)>& progress = {});
+
+}  // namespace sarnwalk::experiment

@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include "cli/cli_test_util.h"
+
+namespace sarnwalk {
+namespace {
+
+using testing::RunCli;
+
+TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
+  auto r = RunCli("experiment jumping");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain"),
+            std::string::npos)
+      << r.err;
+  r = RunCli("experiment behaviours --trials 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("trials must be in [1, 10000], got 0"), std::string::npos) << r.err;
+  r = RunCli("experiment behaviours --format yaml");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_train_cli_never";
+  std::filesystem::remove_all(dir);
+  auto r = RunCli("train --out " + dir.string() + " --set sarn.sarn.reservoir.units=0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sarn.sarn.reservoir.units must be in [1, 100000], got 0"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  r = RunCli("train --forward-model lstm");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(RunCli, AdaptiveControllerRejectsACorruptModelFile) {
+  const auto path = std::filesystem::temp_directory_path() / "sarnwalk_corrupt.models";
+  {
+    std::ofstream out(path);
+    out << "sarnwalk-forward-models 1\nkind sarn\nleg R0 3\nabc\nchecksum 0000000000000000\n";
+  }
+  auto r = RunCli("run gap --controller adaptive --model " + path.string() + " --duration 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("checksum mismatch: the file is corrupt"), std::string::npos) << r.err;
+  r = RunCli("run gap --controller adaptive --model /nonexistent/m.txt --duration 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot read file '/nonexistent/m.txt'"), std::string::npos) << r.err;
+  std::filesystem::remove(path);
+}
+
+TEST(RunCli, ControlConditionNeedsNoModels) {
+  auto r = RunCli("run flat --controller adaptive --forward-model none --duration 1");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"forward_model\": \"none\""), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace sarnwalk

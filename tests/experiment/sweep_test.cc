@@ -1,0 +1,96 @@
+#include "sarnwalk/experiment/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sarnwalk/experiment/experiments.h"
+
+namespace sarnwalk::experiment {
+namespace {
+
+std::string Robot() { return ReadRobotModel(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml"); }
+
+std::vector<SweepTrial> Plan() {
+  std::vector<SweepTrial> plan;
+  for (int seed = 1; seed <= 3; ++seed) {
+    SweepTrial t;
+    t.id = "rough_" + std::to_string(seed);
+    t.labels = {{"course", "rough"}};
+    t.params.course = "rough";
+    t.params.duration = 2.0;
+    t.params.seed = seed;
+    plan.push_back(t);
+  }
+  SweepTrial bad;
+  bad.id = "bad";
+  bad.labels = {{"course", "nowhere"}};
+  bad.params.course = "nowhere";
+  plan.push_back(bad);
+  return plan;
+}
+
+// the summary without the wall-clock fields
+nlohmann::json Reproducible(nlohmann::json j) {
+  j.erase("wall_time_s");
+  j.erase("realtime_factor");
+  return j;
+}
+
+TEST(Sweep, ResultsDoNotDependOnTheNumberOfJobs) {
+  const std::string robot = Robot();
+  const auto one = RunSweep(Plan(), robot, 1, "");
+  const auto two = RunSweep(Plan(), robot, 2, "");
+  ASSERT_EQ(one.size(), 4u);
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].id, Plan()[i].id);
+    EXPECT_EQ(Reproducible(one[i].summary), Reproducible(two[i].summary)) << one[i].id;
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_GT(one[i].summary["ticks"].get<long>(), 50) << one[i].id;
+}
+
+TEST(Sweep, AFailedTrialIsRecordedAndTheOthersRun) {
+  const auto records = RunSweep(Plan(), Robot(), 2, "");
+  EXPECT_EQ(records[3].summary["status"], "error");
+  EXPECT_NE(records[3].summary["reason"].get<std::string>().find("unknown course 'nowhere'"),
+            std::string::npos);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(records[i].summary["status"], "ok");
+}
+
+TEST(Sweep, ARerunReusesFinishedRecords) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_sweep_test";
+  std::filesystem::remove_all(dir);
+  const std::string robot = Robot();
+  const auto first = RunSweep(Plan(), robot, 2, dir);
+  for (const auto& r : first) {
+    EXPECT_FALSE(r.reused);
+    EXPECT_TRUE(std::filesystem::exists(dir / (r.id + ".json")));
+  }
+  auto plan = Plan();
+  plan[1].params.duration = 3.0;  // changed parameters: that trial runs again
+  const auto second = RunSweep(plan, robot, 2, dir);
+  EXPECT_TRUE(second[0].reused);
+  EXPECT_FALSE(second[1].reused);
+  EXPECT_TRUE(second[2].reused);
+  EXPECT_EQ(second[0].summary, first[0].summary);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Experiments, RegistryAndConditionSummaries) {
+  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain");
+  EXPECT_THROW(FindExperiment("jumping"), UserError);
+  // a tiny elastic-terrain plan: 2 models x 3 elasticities x 1 trial, with the control models
+  ExperimentParams p;
+  p.trials = 1;
+  const ModelProvider none = [](const std::string&) {
+    return std::shared_ptr<const forward_model::LegModels>();
+  };
+  const auto plan = FindExperiment("elastic-terrain").plan(p, none);
+  ASSERT_EQ(plan.size(), 6u);
+  EXPECT_EQ(plan[0].params.gait, "tetrapod");
+  EXPECT_EQ(plan[0].params.course_params[1], "elasticity=1");
+  EXPECT_EQ(plan[5].labels.at("forward_model"), "adaptive-neuron");
+}
+
+}  // namespace
+}  // namespace sarnwalk::experiment

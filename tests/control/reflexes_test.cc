@@ -28,24 +28,30 @@ Legs All(double v) {
 
 TEST(Reflexes, SearchingAccumulatesPositiveErrorInStanceAndResetsAtSwing) {
   Harness h;
-  // R0 expects contact (RF 0.9) but feels only 0.4: Delta 0.5, above the dead band 0.15
+  // R0 and R2 expect contact (RF 0.9) but feel none: Delta 0.9, 0.4 above the dead band 0.5
   Legs rf = All(0.9), fc = All(0.9);
-  fc[kR0] = 0.4;
-  for (int t = 0; t < 10; ++t) h.Tick(rf, fc, All(-1.0));
-  EXPECT_NEAR(h.state.legs[kR0].search, 10 * (0.5 - 0.15), kEps);
-  EXPECT_NEAR(h.out.ctr_offset_deg[kR0], 3.5, kEps);  // 1 deg per unit
-  EXPECT_NEAR(h.out.fti_offset_deg[kR0], 3.5, kEps);
-  EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);           // the others feel what they expect
-  // a hind leg with the same error gets hind_gain of it
-  fc[kR2] = 0.4;
+  fc[kR0] = fc[kR2] = 0.0;
+  for (int t = 0; t < 5; ++t) h.Tick(rf, fc, All(-1.0));
+  EXPECT_NEAR(h.state.legs[kR0].search, 5 * 0.4, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);  // S = 2 is not above theta_s = 2 yet
+  for (int t = 5; t < 10; ++t) h.Tick(rf, fc, All(-1.0));
+  EXPECT_NEAR(h.state.legs[kR0].search, 10 * 0.4, kEps);
+  EXPECT_NEAR(h.out.ctr_offset_deg[kR0], 4.0 - 2.0, kEps);  // 1 deg per unit above theta_s
+  EXPECT_NEAR(h.out.fti_offset_deg[kR0], 4.0 - 2.0, kEps);
+  EXPECT_NEAR(h.out.ctr_offset_deg[kR2], 0.7 * 2.0, kEps);  // a hind leg gets hind_gain of it
+  EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);                 // the others feel what they expect
+  // a smaller error inside the dead band does not accumulate
+  fc[kR0] = 0.45;
   h.Tick(rf, fc, All(-1.0));
-  EXPECT_NEAR(h.out.ctr_offset_deg[kR2], 0.7 * 0.35, kEps);
+  EXPECT_NEAR(h.state.legs[kR0].search, 10 * 0.4, kEps);
+  fc[kR0] = 0.0;
+  h.Tick(rf, fc, All(-1.0));
   // swing start: S back to 0, the stance's peak remembered
   Legs swing = All(-1.0);
   swing[kR0] = 0.5;
   h.Tick(rf, fc, swing);
   EXPECT_EQ(h.state.legs[kR0].search, 0.0);
-  EXPECT_NEAR(h.state.legs[kR0].search_peak_prev, 11 * 0.35, kEps);
+  EXPECT_NEAR(h.state.legs[kR0].search_peak_prev, 11 * 0.4, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
 }
 
@@ -62,10 +68,12 @@ TEST(Reflexes, ElevationLiftsTheLegAfterAnEarlyContactInSwing) {
   Legs rf = All(0.0), fc = All(0.0);
   fc[kL0] = 1.0;          // L0 hits something while it should be in the air: Delta = -1
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL0].elevate, 0.85, kEps);
+  EXPECT_NEAR(h.state.legs[kL0].elevate, 0.5, kEps);  // |Delta| - d0
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kL0].elevate, 1.0, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kL0], 0.0);  // not above the threshold 1 yet
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL0].elevate, 1.7, kEps);
+  EXPECT_NEAR(h.state.legs[kL0].elevate, 1.5, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kL0], -20.0);
   EXPECT_EQ(h.out.fti_offset_deg[kL0], 20.0);
 }
@@ -76,7 +84,7 @@ TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
     const bool swing = t % 50 < 8;
     Legs ctr = All(swing ? 0.5 : -1.0), contact = All(swing ? 0.0 : 1.0);
     Legs rf = contact;
-    for (double& v : rf) v += 0.1;  // small errors stay inside the dead band
+    for (double& v : rf) v += 0.45;  // errors below d0 = 0.5 stay inside the dead band
     h.Tick(rf, contact, ctr);
     for (int l = 0; l < kNumLegs; ++l) {
       ASSERT_EQ(h.out.ctr_offset_deg[l], 0.0);
@@ -89,15 +97,15 @@ TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
 TEST(Reflexes, GapCrossingTiltsUpThenTimesOut) {
   Harness h;
   h.mode = BackboneMode::kGap;
-  // one stance with front feet over the gap (Delta 0.65 for 10 ticks: S_prev = 5 > threshold 3)
+  // one stance with front feet over the gap (Delta 0.9 for 10 ticks: S_prev = 4 > threshold 3)
   Legs rf = All(0.9), fc = All(0.9);
-  fc[kR0] = fc[kL0] = 0.1;
+  fc[kR0] = fc[kL0] = 0.0;
   for (int t = 0; t < 10; ++t) h.Tick(rf, fc, All(-1.0));
   EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal, kEps);  // nothing during the first stance
   Legs swing = All(-1.0);
   swing[kR0] = swing[kL0] = 0.5;
   h.Tick(rf, fc, swing);  // swing: the stance's peak becomes S_prev and drives the backbone
-  const double g = 10 * 0.65;
+  const double g = 10 * 0.4;
   EXPECT_NEAR(h.state.gap_signal, g, 1e-9);
   EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal + 0.03 * g, 1e-9);
   EXPECT_NEAR(h.out.tc_offset_deg[kR0], g, 1e-9);

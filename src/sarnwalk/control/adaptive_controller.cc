@@ -51,6 +51,14 @@ void AdaptiveController::Reset() {
   adaptation_ = neural::LegAdaptation{};
   rf_.fill(0.0);
   ctr_.fill(-1.0);
+  // the pre-roll (reflexes.h preroll_ticks): network and forward models settle, no command is sent
+  for (int t = 0; t < params_.reflex.preroll_ticks; ++t) {
+    network_.Step(neural::LegAdaptation{});
+    for (int i = 0; i < kNumLegs; ++i) {
+      ctr_[i] = network_.ctr_premotor(static_cast<Leg>(i));
+      if (models_[i]) rf_[i] = models_[i]->Predict(ctr_[i]);
+    }
+  }
   ticks_ = 0;
 }
 
@@ -63,7 +71,13 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
                  sensors.front_range, reflex_, adaptation_);
     if (ticks_ < params_.warmup_ticks) adaptation_ = neural::LegAdaptation{};
   }
-  const MotorCommand& command = network_.Step(adaptation_);
+  // the posture offsets (lift_body_up) act from the first tick in both conditions
+  neural::LegAdaptation applied = adaptation_;
+  for (int i = 0; i < kNumLegs; ++i) {
+    applied.ctr_offset_deg[i] += params_.reflex.stance_ctr;
+    applied.fti_offset_deg[i] += params_.reflex.stance_fti;
+  }
+  const MotorCommand& command = network_.Step(applied);
   for (int i = 0; i < kNumLegs; ++i) {
     ctr_[i] = network_.ctr_premotor(static_cast<Leg>(i));
     if (models_[i]) rf_[i] = models_[i]->Predict(ctr_[i]);

@@ -6,6 +6,13 @@
 // next motor commands. Without forward models (the control condition) the same network walks with
 // no forward-model reflexes; the range-sensor backbone control of the climb mode acts in both.
 //
+// Reset() first runs the network and the forward models for `reflex.preroll_ticks` ticks without
+// sending a command (own addition: the reservoirs' start transient otherwise gives prediction errors
+// of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The posture offsets
+// `reflex.stance_ctr/stance_fti` (reference 5.2 lift_body_up) are added to every leg's CTr/FTi
+// offsets from the first tick; both act in both conditions, so the control condition still differs
+// only by having no forward-model reflexes.
+//
 // One tick (sensors of the last tick in, commands out):
 //   1. Delta = RF(t-1) - FC(t-1) per leg, with RF(t-1) predicted from the efference copy m_C(t-1)
 //      that produced the motion the sensors report; reflexes update (after `warmup_ticks`);

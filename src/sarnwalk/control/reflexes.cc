@@ -76,8 +76,9 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
     const auto& s = state.legs[i];
     const double hind = LegPosition(static_cast<Leg>(i)) == 2 ? reflex.hind_gain : 1.0;
     if (!s.swing) {
-      out.ctr_offset_deg[i] = hind * std::min(reflex.search_ctr_gain * s.search, reflex.search_ctr_max);
-      out.fti_offset_deg[i] = hind * std::min(reflex.search_fti_gain * s.search, reflex.search_fti_max);
+      const double a = std::max(s.search - reflex.search_threshold, 0.0);
+      out.ctr_offset_deg[i] = hind * std::min(reflex.search_ctr_gain * a, reflex.search_ctr_max);
+      out.fti_offset_deg[i] = hind * std::min(reflex.search_fti_gain * a, reflex.search_fti_max);
     } else if (s.elevate > reflex.elevate_threshold) {
       out.ctr_offset_deg[i] = -reflex.elevate_ctr;
       out.fti_offset_deg[i] = reflex.elevate_fti;

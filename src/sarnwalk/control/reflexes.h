@@ -12,11 +12,16 @@
 //   E(t) = E(t-1) + max(-Delta(t) - d0, 0)   in swing    (elevation neuron, linear, self-weight 1)
 //   both reset to 0 at the start of every swing; S_prev = max of S over the previous stance.
 //   d0 is a dead band that keeps the small prediction error of normal walking from accumulating.
+//   Defaults measured on flat ground with the SARN models (after the pre-roll, adaptive_controller.h):
+//   d0 = 0.5 keeps S <= 1.4 and E <= 0.7 per stance/swing in all three gaits (single-tick contact
+//   timing mismatches at the phase changes), so theta_s = 2 and theta_e = 1 keep flat walking silent.
 //
 // Leg actions (deg, into neural::LegAdaptation):
-//   searching (stance):  CTr offset = min(g_ctr S, max_ctr), FTi offset = min(g_fti S, max_fti)
+//   searching (stance):  CTr offset = min(g_ctr max(S - theta_s, 0), max_ctr),
+//                        FTi offset = min(g_fti max(S - theta_s, 0), max_fti)
 //                        (hind legs x hind_gain): the leg is pushed down and the tibia extended until
-//                        the foot finds ground;
+//                        the foot finds ground; theta_s (own addition) is a threshold like the
+//                        elevation neuron's;
 //   elevation (swing):   while E > theta_e, CTr offset = -elevate_ctr (leg lifted higher) and FTi
 //                        offset = +elevate_fti (tibia extended to reach over the obstacle).
 //
@@ -43,16 +48,27 @@ enum class BackboneMode : int { kNone, kGap, kClimb, kCount };
 inline constexpr std::array<std::string_view, 3> kBackboneModeNames = {"none", "gap", "climb"};
 
 struct ReflexParams {
-  double dead_band = 0.15;       // d0, error below it does not accumulate
+  double dead_band = 0.5;        // d0, error below it does not accumulate
   double search_ctr_gain = 1.0;  // g_ctr, deg per unit of S
   double search_fti_gain = 1.0;  // g_fti, deg per unit of S
   double search_ctr_max = 30.0;  // deg, largest CTr searching offset
   double search_fti_max = 40.0;  // deg, largest FTi searching offset
   double hind_gain = 0.7;        // factor on the hind legs' searching offsets
+  double search_threshold = 2.0; // theta_s, S above it starts the searching offsets
   double elevate_threshold = 1.0;  // theta_e, E above it lifts the leg
   double elevate_ctr = 20.0;     // deg the CTr range is raised while elevating
   double elevate_fti = 20.0;     // deg the tibia is extended while elevating
   std::string backbone = "none"; // backbone mode: none, gap, climb
+  // posture (reference 5.2 `lift_body_up`, applied by the adaptive controller in both conditions,
+  // with and without forward models, from the first tick): constant offsets on every leg's CTr and
+  // FTi range, + = leg down / tibia extended, like the searching offsets.
+  double stance_ctr = 0.0;       // deg
+  double stance_fti = 0.0;       // deg
+  // own addition (not in the paper): the locomotion network and the forward models run this many
+  // ticks at Reset() before the first command (the robot stands while its CPG and reservoirs
+  // settle), in both conditions; without it the reservoirs' start transient (prediction MSE > 1
+  // for ~400 ticks) fills the accumulators on flat ground.
+  int preroll_ticks = 600;       // ticks
 
   template <class V>
   void Visit(V& v) {
@@ -65,6 +81,8 @@ struct ReflexParams {
                                          .doc = "largest CTr searching offset"});
     v("search_fti_max", search_fti_max, {.unit = "deg", .lo = 0.0, .hi = 110.0,
                                          .doc = "largest FTi searching offset"});
+    v("search_threshold", search_threshold, {.lo = 0.0, .hi = 1000.0,
+                                             .doc = "accumulated stance error that starts searching"});
     v("hind_gain", hind_gain, {.lo = 0.0, .hi = 2.0, .doc = "factor on the hind legs' offsets"});
     v("elevate_threshold", elevate_threshold, {.lo = 0.0, .hi = 1000.0,
                                                .doc = "accumulated swing error that lifts the leg"});
@@ -73,6 +91,12 @@ struct ReflexParams {
     v("elevate_fti", elevate_fti, {.unit = "deg", .lo = 0.0, .hi = 110.0,
                                    .doc = "FTi extension while elevating"});
     v("backbone", backbone, {.doc = "backbone-joint control", .choices = {"none", "gap", "climb"}});
+    v("stance_ctr", stance_ctr, {.unit = "deg", .lo = -30.0, .hi = 45.0,
+                                 .doc = "constant CTr offset of every leg (+ = down, lift_body_up)"});
+    v("preroll_ticks", preroll_ticks, {.unit = "ticks", .lo = 0, .hi = 100000,
+                                       .doc = "network and forward-model ticks before the first command"});
+    v("stance_fti", stance_fti, {.unit = "deg", .lo = -30.0, .hi = 60.0,
+                                 .doc = "constant FTi offset of every leg (+ = extended)"});
   }
 };
 

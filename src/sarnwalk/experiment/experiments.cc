@@ -26,20 +26,27 @@ TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_
 
 std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelProvider& models) {
   struct CourseRun {
+    const char* label;   // condition label (course name, or course with its parameters)
     const char* course;
-    double duration;  // s, default
+    std::vector<std::string> params;
+    double duration;     // s, default
   };
-  const CourseRun runs[] = {{"gap", 120}, {"rough", 120}, {"obstacle", 120}, {"stairs", 150},
-                            {"flat", 60}};
+  const CourseRun runs[] = {{"gap", "gap", {}, 120},
+                            {"gap-0.25", "gap", {"width=0.25", "width2=0"}, 120},
+                            {"rough", "rough", {}, 120},
+                            {"obstacle", "obstacle", {}, 120},
+                            {"stairs", "stairs", {}, 150},
+                            {"flat", "flat", {}, 60}};
   std::vector<SweepTrial> out;
   for (const auto& run : runs) {
     for (const char* fm : {"sarn", "none"}) {
       for (int seed = 1; seed <= e.trials; ++seed) {
         SweepTrial t;
-        t.id = std::string(run.course) + "_" + fm + "_" + std::to_string(seed);
-        t.labels = {{"course", run.course}, {"forward_model", fm}};
+        t.id = std::string(run.label) + "_" + fm + "_" + std::to_string(seed);
+        t.labels = {{"course", run.label}, {"forward_model", fm}};
         t.params = AdaptiveTrial(run.course, fm, seed, e.duration > 0 ? e.duration : run.duration,
                                  models);
+        t.params.course_params = run.params;
         out.push_back(std::move(t));
       }
     }

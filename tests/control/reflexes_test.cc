@@ -74,8 +74,8 @@ TEST(Reflexes, ElevationLiftsTheLegAfterAnEarlyContactInSwing) {
   EXPECT_EQ(h.out.ctr_offset_deg[kL0], 0.0);  // not above the threshold 1 yet
   h.Tick(rf, fc, swing);
   EXPECT_NEAR(h.state.legs[kL0].elevate, 1.5, kEps);
-  EXPECT_EQ(h.out.ctr_offset_deg[kL0], -20.0);
-  EXPECT_EQ(h.out.fti_offset_deg[kL0], 20.0);
+  EXPECT_EQ(h.out.ctr_offset_deg[kL0], -20.0);  // elevate_ctr
+  EXPECT_EQ(h.out.fti_offset_deg[kL0], 60.0);   // elevate_fti
 }
 
 TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
@@ -134,6 +134,56 @@ TEST(Reflexes, ClimbingTiltsUpAtAnObstacleAndDownAfterFrontFootLoss) {
   fc[kR0] = fc[kL0] = 0.0;
   for (int t = 0; t < 200; ++t) h.Tick(All(1.0), fc, All(-1.0), {0, 0});
   EXPECT_LT(h.out.backbone, neural::kBackboneNormal - 0.3);
+}
+
+}  // namespace
+}  // namespace sarnwalk::control
+
+namespace sarnwalk::control {
+namespace {
+
+// a swing whose elevation error crossed the threshold only at its end lifts the whole next swing.
+TEST(Reflexes, ElevationMemoryLiftsTheNextSwing) {
+  ReflexParams reflex;
+  GapParams gap;
+  ClimbParams climb;
+  ReflexState state;
+  neural::LegAdaptation out;
+  std::array<double, kNumLegs> rf{}, fc{}, swing{}, stance{};
+  swing.fill(0.5);
+  stance.fill(-1.0);
+  auto tick = [&](const std::array<double, kNumLegs>& ctr) {
+    StepReflexes(reflex, gap, climb, BackboneMode::kNone, rf, fc, ctr, {0, 0}, state, out);
+  };
+  // swing 1: the foot hits a face in its last two ticks (Delta = -1 -> E = 2 x 0.5 = 1.0, not > 1)
+  tick(swing);
+  fc[kR0] = 1.0;
+  tick(swing);
+  tick(swing);
+  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  tick(swing);  // E = 1.5 > 1: lifted from now on in this swing
+  EXPECT_EQ(out.ctr_offset_deg[kR0], -reflex.elevate_ctr);
+  fc[kR0] = 1.0;
+  tick(stance);  // stance: no elevation
+  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  fc[kR0] = 0.0;  // swing 2: no early contact at all, yet lifted from its first tick
+  tick(swing);
+  EXPECT_NEAR(state.legs[kR0].elevate_prev, 1.5, 1e-12);
+  EXPECT_EQ(out.ctr_offset_deg[kR0], -reflex.elevate_ctr);
+  EXPECT_EQ(out.fti_offset_deg[kR0], reflex.elevate_fti);
+  EXPECT_EQ(out.ctr_offset_deg[kR1], 0.0);  // the other legs did not hit anything
+  tick(stance);
+  tick(swing);  // swing 3: the previous swing was clean, no lift
+  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  // switched off, the memory does nothing
+  reflex.elevate_memory = false;
+  state = ReflexState{};
+  fc[kR0] = 1.0;
+  for (int t = 0; t < 4; ++t) tick(swing);
+  fc[kR0] = 0.0;
+  tick(stance);
+  tick(swing);
+  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // 0.15 m both cross: the trunk alone bridges it.
 #include <gtest/gtest.h>
 
+#include "support/robot.h"
+
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/io/files.h"
@@ -12,8 +14,7 @@ namespace sarnwalk::experiment {
 namespace {
 
 TrialResult WideGap(const std::string& forward_model) {
-  static const std::string robot =
-      io::ReadFile(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
+  const std::string& robot = testing::RobotXml();
   TrialParams p;
   p.course = "gap";
   p.course_params = {"width=0.25", "width2=0"};

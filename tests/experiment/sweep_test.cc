@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/robot.h"
+
 #include <filesystem>
 
 #include "sarnwalk/experiment/experiments.h"
@@ -9,7 +11,7 @@
 namespace sarnwalk::experiment {
 namespace {
 
-std::string Robot() { return ReadRobotModel(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml"); }
+const std::string& Robot() { return testing::RobotXml(); }
 
 std::vector<SweepTrial> Plan() {
   std::vector<SweepTrial> plan;

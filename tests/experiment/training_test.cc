@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/robot.h"
+
 #include "sarnwalk/experiment/robustness.h"
 #include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/forward_model/model_file.h"
@@ -13,7 +15,7 @@ namespace {
 class Training : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    robot_ = new std::string(ReadRobotModel(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml"));
+    robot_ = new std::string(testing::RobotXml());
     walk_ = new WalkRecord(RecordTrainingWalk(TrainingParams{}, *robot_));
     result_ = new TrainingResult(LearnFromWalk(TrainingParams{}, *walk_));
   }
@@ -112,7 +114,7 @@ TEST_F(Training, PredictionRecoversFromNoiseAndMissingInput) {
 }
 
 TEST(TrainingShort, SameSeedSameModelsBitForBit) {
-  const std::string robot = ReadRobotModel(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
+  const std::string& robot = testing::RobotXml();
   TrainingParams p;
   p.gait_block = 400;
   p.cycles = 1;

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/robot.h"
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -16,11 +18,7 @@
 namespace sarnwalk::experiment {
 namespace {
 
-const std::string& RobotXml() {
-  static const std::string xml =
-      io::ReadFile(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
-  return xml;
-}
+using testing::RobotXml;
 
 TrialResult RunOnce(const std::string& course, const std::string& gait, double duration,
                     std::vector<std::string> course_params = {}, bool series = false) {

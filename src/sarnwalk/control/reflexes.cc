@@ -20,6 +20,7 @@ void StepLeg(const ReflexParams& p, double rf, double fc, double ctr_premotor, L
   const bool swing = ctr_premotor > -1.0;
   if (swing && !s.swing) {  // start of a swing: reset, remember the stance's peak
     s.search_peak_prev = s.search_peak;
+    s.elevate_prev = s.elevate;  // own addition: E at the end of the previous swing
     s.search_peak = 0;
     s.search = 0;
     s.elevate = 0;
@@ -79,7 +80,8 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
       const double a = std::max(s.search - reflex.search_threshold, 0.0);
       out.ctr_offset_deg[i] = hind * std::min(reflex.search_ctr_gain * a, reflex.search_ctr_max);
       out.fti_offset_deg[i] = hind * std::min(reflex.search_fti_gain * a, reflex.search_fti_max);
-    } else if (s.elevate > reflex.elevate_threshold) {
+    } else if (s.elevate > reflex.elevate_threshold ||
+               (reflex.elevate_memory && s.elevate_prev > reflex.elevate_threshold)) {
       out.ctr_offset_deg[i] = -reflex.elevate_ctr;
       out.fti_offset_deg[i] = reflex.elevate_fti;
     }

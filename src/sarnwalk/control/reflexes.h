@@ -23,7 +23,13 @@
 //                        the foot finds ground; theta_s (own addition) is a threshold like the
 //                        elevation neuron's;
 //   elevation (swing):   while E > theta_e, CTr offset = -elevate_ctr (leg lifted higher) and FTi
-//                        offset = +elevate_fti (tibia extended to reach over the obstacle).
+//                        offset = +elevate_fti (tibia extended to reach over the obstacle);
+//                        with elevate_memory (own addition, after the original controller's use of
+//                        the previous step), the same for the whole swing after a swing whose final
+//                        E exceeded theta_e: a swing lasts only ~8-18 ticks and E crosses theta_e
+//                        in its last ticks when the foot hits a face, too late to act in that swing.
+//                        elevate_fti 60 deg: measured on the stairs (150 s, seed 1): 1.45 m with the
+//                        SARN models against 0.29 m for the control condition; 20 deg: 0.30 m.
 //
 // Gap crossing (backbone, paper Fig. 7; reference 6.2): G = mean S_prev of the two front legs.
 //   while G > theta_gap a counter k counts ticks; the backbone tilts up by k_bj G (normalized), and
@@ -57,7 +63,8 @@ struct ReflexParams {
   double search_threshold = 2.0; // theta_s, S above it starts the searching offsets
   double elevate_threshold = 1.0;  // theta_e, E above it lifts the leg
   double elevate_ctr = 20.0;     // deg the CTr range is raised while elevating
-  double elevate_fti = 20.0;     // deg the tibia is extended while elevating
+  double elevate_fti = 60.0;     // deg the tibia is extended while elevating
+  bool elevate_memory = true;    // own addition: E_prev > theta_e lifts the whole next swing
   std::string backbone = "none"; // backbone mode: none, gap, climb
   // posture (reference 5.2 `lift_body_up`, applied by the adaptive controller in both conditions,
   // with and without forward models, from the first tick): constant offsets on every leg's CTr and
@@ -90,6 +97,8 @@ struct ReflexParams {
                                    .doc = "CTr lift while elevating"});
     v("elevate_fti", elevate_fti, {.unit = "deg", .lo = 0.0, .hi = 110.0,
                                    .doc = "FTi extension while elevating"});
+    v("elevate_memory", elevate_memory, {.doc = "own addition: a swing whose E crossed the threshold "
+                                         "lifts the leg for the whole next swing"});
     v("backbone", backbone, {.doc = "backbone-joint control", .choices = {"none", "gap", "climb"}});
     v("stance_ctr", stance_ctr, {.unit = "deg", .lo = -30.0, .hi = 45.0,
                                  .doc = "constant CTr offset of every leg (+ = down, lift_body_up)"});
@@ -152,6 +161,7 @@ struct LegReflexState {
   double elevate = 0;     // E(t)
   double search_peak = 0;       // max of S over the current stance
   double search_peak_prev = 0;  // max of S over the previous stance
+  double elevate_prev = 0;      // E at the end of the previous swing (own addition)
 };
 
 struct ReflexState {

@@ -55,3 +55,27 @@ TEST(RunCli, ControlConditionNeedsNoModels) {
 
 }  // namespace
 }  // namespace sarnwalk
+
+namespace sarnwalk {
+namespace {
+
+// --show-config prints every parameter as TOML; that text loads back through --config unchanged.
+TEST(ShowConfig, PrintsLoadableTomlForTrainAndRun) {
+  for (const std::string cmd : {"train", "run gap"}) {
+    auto r = testing::RunCli(cmd + " --show-config --set sim.substeps=6");
+    ASSERT_EQ(r.exit_code, 0) << cmd << ": " << r.err;
+    EXPECT_NE(r.out.find("substeps = 6"), std::string::npos) << r.out;
+    const auto path = std::filesystem::temp_directory_path() / "sarnwalk_show_config.toml";
+    {
+      std::ofstream out(path);
+      out << r.out;
+    }
+    auto again = testing::RunCli(cmd + " --show-config --config " + path.string());
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_EQ(again.out, r.out) << cmd;
+    std::filesystem::remove(path);
+  }
+}
+
+}  // namespace
+}  // namespace sarnwalk

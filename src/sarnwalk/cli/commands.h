@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sarnwalk/io/config.h"
+
 namespace sarnwalk::cli {
 
 // what a subcommand's callback reports back to main(): the process exit code.
@@ -17,11 +19,21 @@ struct Context {
 struct ConfigArgs {
   std::string file;                // TOML config file ("" = built-in defaults)
   std::vector<std::string> sets;   // "section.key=value" overrides, applied in order
+  bool show = false;               // print the effective configuration and stop
 };
 void AddConfigOptions(CLI::App* sub, ConfigArgs& args);
 
 // prints `text` to stdout, or writes it atomically to `out` (and says where on stderr).
 void Emit(const std::string& text, const std::string& out);
+
+// with --show-config: prints the parameters (after --config and --set) as TOML, with units, ranges
+// and docs in comments, and returns true (the command then stops); a file to edit and pass back.
+template <class T>
+bool ShowConfig(const ConfigArgs& args, T& params) {
+  if (args.show) Emit(io::ToToml(Flatten(params)), "");
+  return args.show;
+}
+
 
 void AddCpgCommand(CLI::App& app, Context& ctx);
 void AddCoursesCommand(CLI::App& app, Context& ctx);

@@ -60,6 +60,7 @@ void RunCpg(const CpgArgs& args) {
     config.locomotion.mi = args.mi;
   }
   if (!args.direction.empty()) config.locomotion.direction = args.direction;
+  if (ShowConfig(args.config, config)) return;
   if (args.steps < 0) {
     throw UserError("--steps must be given and >= 0, got " + std::to_string(args.steps));
   }

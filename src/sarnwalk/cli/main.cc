@@ -12,6 +12,8 @@ void AddConfigOptions(CLI::App* sub, ConfigArgs& args) {
   sub->add_option("--config", args.file, "TOML config file (default: built-in defaults)");
   sub->add_option("--set", args.sets, "override one parameter: section.key=value (repeatable)")
       ->take_all();
+  sub->add_flag("--show-config", args.show,
+                "print every parameter (after --config and --set) as TOML and stop");
 }
 
 void Emit(const std::string& text, const std::string& out) {

@@ -145,6 +145,7 @@ void AddReservoirBenchCommand(CLI::App& app, Context& ctx) {
     if (sub->count("--adapt") > 0) params.adapt = args->adapt;
     if (sub->count("--units") > 0) params.reservoir.units = args->units;
     if (sub->count("--seed") > 0) params.reservoir.seed = args->seed;
+    if (ShowConfig(args->config, params)) return;
     const reservoir::BenchmarkResult result = reservoir::RunBenchmark(params);
     Emit(args->format == "json" ? RenderJson(result) : RenderText(params, result), args->out);
     ctx.exit_code = result.status == "ok" ? 0 : 1;

@@ -56,6 +56,7 @@ std::string SummaryText(const std::string& json_text) {
 void Run(const RunArgs& args, Context& ctx) {
   experiment::TrialParams p;
   io::Configure(p, args.config.file, args.config.sets);
+  if (ShowConfig(args.config, p)) return;
   p.course = args.course;
   p.course_params = args.params;
   p.controller = args.controller;

@@ -29,6 +29,7 @@ void Train(const TrainArgs& args, Context& ctx) {
   experiment::TrainingParams p;
   p.forward_model = args.forward_model;
   io::Configure(p, args.config.file, args.config.sets);
+  if (ShowConfig(args.config, p)) return;
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   experiment::TrainingProgress progress;

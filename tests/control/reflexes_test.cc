@@ -188,3 +188,48 @@ TEST(Reflexes, ElevationMemoryLiftsTheNextSwing) {
 
 }  // namespace
 }  // namespace sarnwalk::control
+
+namespace sarnwalk::control {
+namespace {
+
+// own addition: in climb mode a middle or hind leg pushes down (+ elevate_stance_ctr) in the stance
+// after an elevated swing; a front leg does not, and no other mode does it.
+TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
+  for (BackboneMode mode : {BackboneMode::kClimb, BackboneMode::kNone}) {
+    ReflexParams reflex;
+    GapParams gap;
+    ClimbParams climb;
+    ReflexState state;
+    neural::LegAdaptation out;
+    std::array<double, kNumLegs> rf{}, fc{}, swing{}, stance{};
+    swing.fill(0.5);
+    stance.fill(-1.0);
+    auto tick = [&](const std::array<double, kNumLegs>& ctr) {
+      StepReflexes(reflex, gap, climb, mode, rf, fc, ctr, {0, 0}, state, out);
+    };
+    fc.fill(1.0);  // every foot touches throughout the swing: E = 0.5 per tick
+    for (int t = 0; t < 4; ++t) tick(swing);
+    EXPECT_EQ(out.ctr_offset_deg[kR1], -reflex.elevate_ctr);
+    rf.fill(1.0);  // stance with the predicted contact: no searching
+    tick(stance);
+    const double lift = mode == BackboneMode::kClimb ? reflex.elevate_stance_ctr : 0.0;
+    for (Leg leg : {kR1, kR2, kL1, kL2}) EXPECT_EQ(out.ctr_offset_deg[leg], lift);
+    EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+    EXPECT_EQ(out.ctr_offset_deg[kL0], 0.0);
+    EXPECT_EQ(out.fti_offset_deg[kR1], 0.0);
+    // a clean swing (prediction = contact): lifted (memory), then the next stance is lifted again;
+    // after a second clean swing the stance is normal
+    rf.fill(0.0);
+    fc.fill(0.0);
+    tick(swing);
+    tick(stance);
+    tick(swing);
+    rf.fill(1.0);
+    fc.fill(1.0);
+    tick(stance);
+    EXPECT_EQ(out.ctr_offset_deg[kR1], 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace sarnwalk::control

@@ -74,16 +74,24 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
   }
 
   for (int i = 0; i < kNumLegs; ++i) {
-    const auto& s = state.legs[i];
+    auto& s = state.legs[i];
     const double hind = LegPosition(static_cast<Leg>(i)) == 2 ? reflex.hind_gain : 1.0;
     if (!s.swing) {
       const double a = std::max(s.search - reflex.search_threshold, 0.0);
       out.ctr_offset_deg[i] = hind * std::min(reflex.search_ctr_gain * a, reflex.search_ctr_max);
       out.fti_offset_deg[i] = hind * std::min(reflex.search_fti_gain * a, reflex.search_fti_max);
-    } else if (s.elevate > reflex.elevate_threshold ||
-               (reflex.elevate_memory && s.elevate_prev > reflex.elevate_threshold)) {
-      out.ctr_offset_deg[i] = -reflex.elevate_ctr;
-      out.fti_offset_deg[i] = reflex.elevate_fti;
+      // own addition (climb mode only): a middle or hind leg pushes the body up in the stance
+      // after an elevated swing
+      if (mode == BackboneMode::kClimb && s.elevating && LegPosition(static_cast<Leg>(i)) > 0) {
+        out.ctr_offset_deg[i] += reflex.elevate_stance_ctr;
+      }
+    } else {
+      s.elevating = s.elevate > reflex.elevate_threshold ||
+                     (reflex.elevate_memory && s.elevate_prev > reflex.elevate_threshold);
+      if (s.elevating) {
+        out.ctr_offset_deg[i] = -reflex.elevate_ctr;
+        out.fti_offset_deg[i] = reflex.elevate_fti;
+      }
     }
   }
 

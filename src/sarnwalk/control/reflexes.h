@@ -30,6 +30,15 @@
 //                        in its last ticks when the foot hits a face, too late to act in that swing.
 //                        elevate_fti 60 deg: measured on the stairs (150 s, seed 1): 1.45 m with the
 //                        SARN models against 0.29 m for the control condition; 20 deg: 0.30 m.
+//   stance lift (own addition, backbone mode climb only): in the stance after an elevated swing (one in which the elevation
+//                        above acted) a middle or hind leg adds CTr offset + elevate_stance_ctr
+//                        (pushed down), so the rear body rises over the edge its legs just stepped
+//                        onto; without it the rear body stuck with its bottom-front corner on the
+//                        last riser of the stairs (400 s: 2.25 m). elevate_stance_ctr 25 deg,
+//                        measured on the stairs (400 s, start distance 0.5 ... 0.7 m, 9 runs): 7 of 9
+//                        reach the goal (0 of 9 without; 20 deg: 7, 30 deg: 8, 15 deg: 6). Only in
+//                        climb mode: on rough ground (backbone none, seed 1, 150 s) it cut the
+//                        distance from 1.52 m to 0.61 m.
 //
 // Gap crossing (backbone, paper Fig. 7; reference 6.2): G = mean S_prev of the two front legs.
 //   while G > theta_gap a counter k counts ticks; the backbone tilts up by k_bj G (normalized), and
@@ -65,6 +74,8 @@ struct ReflexParams {
   double elevate_ctr = 20.0;     // deg the CTr range is raised while elevating
   double elevate_fti = 60.0;     // deg the tibia is extended while elevating
   bool elevate_memory = true;    // own addition: E_prev > theta_e lifts the whole next swing
+  double elevate_stance_ctr = 25.0;  // own addition: deg CTr push (+ = down) of middle/hind legs in
+                                    // the stance after an elevated swing
   std::string backbone = "none"; // backbone mode: none, gap, climb
   // posture (reference 5.2 `lift_body_up`, applied by the adaptive controller in both conditions,
   // with and without forward models, from the first tick): constant offsets on every leg's CTr and
@@ -99,6 +110,9 @@ struct ReflexParams {
                                    .doc = "FTi extension while elevating"});
     v("elevate_memory", elevate_memory, {.doc = "own addition: a swing whose E crossed the threshold "
                                          "lifts the leg for the whole next swing"});
+    v("elevate_stance_ctr", elevate_stance_ctr, {.unit = "deg", .lo = 0.0, .hi = 45.0,
+                                 .doc = "own addition: CTr push (+ = down) of the middle and hind legs "
+                                 "in the stance after an elevated swing (backbone climb only)"});
     v("backbone", backbone, {.doc = "backbone-joint control", .choices = {"none", "gap", "climb"}});
     v("stance_ctr", stance_ctr, {.unit = "deg", .lo = -30.0, .hi = 45.0,
                                  .doc = "constant CTr offset of every leg (+ = down, lift_body_up)"});
@@ -162,6 +176,7 @@ struct LegReflexState {
   double search_peak = 0;       // max of S over the current stance
   double search_peak_prev = 0;  // max of S over the previous stance
   double elevate_prev = 0;      // E at the end of the previous swing (own addition)
+  bool elevating = false;       // elevation acted in the current/last swing (own addition)
 };
 
 struct ReflexState {

@@ -35,7 +35,7 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
                             {"gap-0.25", "gap", {"width=0.25", "width2=0"}, 120},
                             {"rough", "rough", {}, 120},
                             {"obstacle", "obstacle", {}, 120},
-                            {"stairs", "stairs", {}, 150},
+                            {"stairs", "stairs", {}, 400},
                             {"flat", "flat", {}, 60}};
   std::vector<SweepTrial> out;
   for (const auto& run : runs) {

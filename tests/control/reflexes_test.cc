@@ -136,98 +136,64 @@ TEST(Reflexes, ClimbingTiltsUpAtAnObstacleAndDownAfterFrontFootLoss) {
   EXPECT_LT(h.out.backbone, neural::kBackboneNormal - 0.3);
 }
 
-}  // namespace
-}  // namespace sarnwalk::control
-
-namespace sarnwalk::control {
-namespace {
-
 // a swing whose elevation error crossed the threshold only at its end lifts the whole next swing.
 TEST(Reflexes, ElevationMemoryLiftsTheNextSwing) {
-  ReflexParams reflex;
-  GapParams gap;
-  ClimbParams climb;
-  ReflexState state;
-  neural::LegAdaptation out;
-  std::array<double, kNumLegs> rf{}, fc{}, swing{}, stance{};
-  swing.fill(0.5);
-  stance.fill(-1.0);
-  auto tick = [&](const std::array<double, kNumLegs>& ctr) {
-    StepReflexes(reflex, gap, climb, BackboneMode::kNone, rf, fc, ctr, {0, 0}, state, out);
-  };
+  Harness h;
+  Legs rf{}, fc{};
+  const Legs swing = All(0.5), stance = All(-1.0);
   // swing 1: the foot hits a face in its last two ticks (Delta = -1 -> E = 2 x 0.5 = 1.0, not > 1)
-  tick(swing);
+  h.Tick(rf, fc, swing);
   fc[kR0] = 1.0;
-  tick(swing);
-  tick(swing);
-  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
-  tick(swing);  // E = 1.5 > 1: lifted from now on in this swing
-  EXPECT_EQ(out.ctr_offset_deg[kR0], -reflex.elevate_ctr);
-  fc[kR0] = 1.0;
-  tick(stance);  // stance: no elevation
-  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  h.Tick(rf, fc, swing);
+  h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
+  h.Tick(rf, fc, swing);  // E = 1.5 > 1: lifted from now on in this swing
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], -h.reflex.elevate_ctr);
+  h.Tick(rf, fc, stance);  // stance: no elevation
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
   fc[kR0] = 0.0;  // swing 2: no early contact at all, yet lifted from its first tick
-  tick(swing);
-  EXPECT_NEAR(state.legs[kR0].elevate_prev, 1.5, 1e-12);
-  EXPECT_EQ(out.ctr_offset_deg[kR0], -reflex.elevate_ctr);
-  EXPECT_EQ(out.fti_offset_deg[kR0], reflex.elevate_fti);
-  EXPECT_EQ(out.ctr_offset_deg[kR1], 0.0);  // the other legs did not hit anything
-  tick(stance);
-  tick(swing);  // swing 3: the previous swing was clean, no lift
-  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kR0].elevate_prev, 1.5, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], -h.reflex.elevate_ctr);
+  EXPECT_EQ(h.out.fti_offset_deg[kR0], h.reflex.elevate_fti);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);  // the other legs did not hit anything
+  h.Tick(rf, fc, stance);
+  h.Tick(rf, fc, swing);  // swing 3: the previous swing was clean, no lift
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
   // switched off, the memory does nothing
-  reflex.elevate_memory = false;
-  state = ReflexState{};
+  h.reflex.elevate_memory = false;
+  h.state = ReflexState{};
   fc[kR0] = 1.0;
-  for (int t = 0; t < 4; ++t) tick(swing);
+  for (int t = 0; t < 4; ++t) h.Tick(rf, fc, swing);
   fc[kR0] = 0.0;
-  tick(stance);
-  tick(swing);
-  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  h.Tick(rf, fc, stance);
+  h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
 }
-
-}  // namespace
-}  // namespace sarnwalk::control
-
-namespace sarnwalk::control {
-namespace {
 
 // own addition: in climb mode a middle or hind leg pushes down (+ elevate_stance_ctr) in the stance
 // after an elevated swing; a front leg does not, and no other mode does it.
 TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
   for (BackboneMode mode : {BackboneMode::kClimb, BackboneMode::kNone}) {
-    ReflexParams reflex;
-    GapParams gap;
-    ClimbParams climb;
-    ReflexState state;
-    neural::LegAdaptation out;
-    std::array<double, kNumLegs> rf{}, fc{}, swing{}, stance{};
-    swing.fill(0.5);
-    stance.fill(-1.0);
-    auto tick = [&](const std::array<double, kNumLegs>& ctr) {
-      StepReflexes(reflex, gap, climb, mode, rf, fc, ctr, {0, 0}, state, out);
-    };
-    fc.fill(1.0);  // every foot touches throughout the swing: E = 0.5 per tick
-    for (int t = 0; t < 4; ++t) tick(swing);
-    EXPECT_EQ(out.ctr_offset_deg[kR1], -reflex.elevate_ctr);
-    rf.fill(1.0);  // stance with the predicted contact: no searching
-    tick(stance);
-    const double lift = mode == BackboneMode::kClimb ? reflex.elevate_stance_ctr : 0.0;
-    for (Leg leg : {kR1, kR2, kL1, kL2}) EXPECT_EQ(out.ctr_offset_deg[leg], lift);
-    EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
-    EXPECT_EQ(out.ctr_offset_deg[kL0], 0.0);
-    EXPECT_EQ(out.fti_offset_deg[kR1], 0.0);
+    Harness h;
+    h.mode = mode;
+    const Legs swing = All(0.5), stance = All(-1.0);
+    // every foot touches throughout the swing: E = 0.5 per tick
+    for (int t = 0; t < 4; ++t) h.Tick(All(0.0), All(1.0), swing);
+    EXPECT_EQ(h.out.ctr_offset_deg[kR1], -h.reflex.elevate_ctr);
+    h.Tick(All(1.0), All(1.0), stance);  // stance with the predicted contact: no searching
+    const double lift = mode == BackboneMode::kClimb ? h.reflex.elevate_stance_ctr : 0.0;
+    for (Leg leg : {kR1, kR2, kL1, kL2}) EXPECT_EQ(h.out.ctr_offset_deg[leg], lift);
+    EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
+    EXPECT_EQ(h.out.ctr_offset_deg[kL0], 0.0);
+    EXPECT_EQ(h.out.fti_offset_deg[kR1], 0.0);
     // a clean swing (prediction = contact): lifted (memory), then the next stance is lifted again;
     // after a second clean swing the stance is normal
-    rf.fill(0.0);
-    fc.fill(0.0);
-    tick(swing);
-    tick(stance);
-    tick(swing);
-    rf.fill(1.0);
-    fc.fill(1.0);
-    tick(stance);
-    EXPECT_EQ(out.ctr_offset_deg[kR1], 0.0);
+    h.Tick(All(0.0), All(0.0), swing);
+    h.Tick(All(0.0), All(0.0), stance);
+    h.Tick(All(0.0), All(0.0), swing);
+    h.Tick(All(1.0), All(1.0), stance);
+    EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);
   }
 }
 

@@ -199,3 +199,26 @@ TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
 
 }  // namespace
 }  // namespace sarnwalk::control
+
+#include "sarnwalk/control/adaptive_controller.h"
+
+namespace sarnwalk::control {
+namespace {
+
+TEST(AdaptiveController, RejectsANanSensorWithAClearMessage) {
+  ControllerConfig config;
+  config.gait = "tetrapod";
+  AdaptiveController controller(config);
+  SensorFrame frame;
+  controller.Step(frame);
+  frame.foot_contact[kR2] = std::nan("");
+  try {
+    controller.Step(frame);
+    FAIL() << "no error for a NaN foot contact";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "sensor foot_contact R2 must be in [0, 1], got nan");
+  }
+}
+
+}  // namespace
+}  // namespace sarnwalk::control

@@ -55,4 +55,9 @@ struct SensorFrame {
   std::array<double, 3> body_position{};          // m, world frame (simulation only)
 };
 
+// checks the sensors (joint angles finite; foot contacts, range sensors and leg IR in [0, 1]);
+// throws UserError naming the first bad one and its range, e.g.
+// "sensor foot_contact R0 must be in [0, 1], got nan". Controllers call it on what they read.
+void CheckSensorFrame(const SensorFrame& frame);
+
 }  // namespace sarnwalk

@@ -63,6 +63,7 @@ void AdaptiveController::Reset() {
 }
 
 const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
+  CheckSensorFrame(sensors);
   if (ticks_ > 0) {
     // without forward models every prediction equals the contact: no error, no leg reflexes; the
     // range-sensor backbone control (climb mode) still acts, so both conditions share it

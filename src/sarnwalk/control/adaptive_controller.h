@@ -41,6 +41,7 @@ class AdaptiveController final : public Controller {
 
   std::string_view name() const override { return "adaptive"; }
   void Reset() override;
+  // throws UserError for a sensor value that is not finite or out of its range (CheckSensorFrame).
   const MotorCommand& Step(const SensorFrame& sensors) override;
 
   const ReflexState& reflex_state() const { return reflex_; }

@@ -126,6 +126,11 @@ TEST(TrainingShort, SameSeedSameModelsBitForBit) {
   ASSERT_EQ(a.status, "ok") << a.reason;
   EXPECT_EQ(forward_model::SerializeLegModels(a.models), forward_model::SerializeLegModels(b.models));
   EXPECT_EQ(a.series.ToCsv(), b.series.ToCsv());
+  // the reservoir seed of the field list is the one the legs draw from (leg i: seed + i)
+  p.sarn.sarn.reservoir.seed = 7;
+  const auto c = TrainForwardModels(p, robot);
+  ASSERT_EQ(c.status, "ok") << c.reason;
+  EXPECT_NE(forward_model::SerializeLegModels(c.models), forward_model::SerializeLegModels(a.models));
 }
 
 }  // namespace

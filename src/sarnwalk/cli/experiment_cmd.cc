@@ -48,18 +48,15 @@ std::string ConditionsText(const experiment::ExperimentResult& r) {
 // with matplotlib is there; says so if not.
 void Plot(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  fs::path script = "tools/plot_experiment.py";
-  if (!fs::exists(script) && !ec) script = exe.parent_path().parent_path() / script;
+  const fs::path script = io::FindProjectFile("tools/plot_experiment.py");
   const char* python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string cmd = std::string(python) + " '" + script.string() + "' '" + dir.string() +
                           "' > /dev/null 2>&1";
-  if (fs::exists(script) && std::system(cmd.c_str()) == 0) {
+  if (!script.empty() && std::system(cmd.c_str()) == 0) {
     std::cerr << "wrote " << (dir / "plot.png").string() << "\n";
   } else {
-    std::cerr << "no plot: needs python3 with matplotlib (python3-matplotlib) and " << script.string()
-              << "\n";
+    std::cerr << "no plot: needs python3 with matplotlib (python3-matplotlib) and "
+                 "tools/plot_experiment.py\n";
   }
 }
 

@@ -18,7 +18,8 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 std::unique_ptr<forward_model::ForwardModel> MakeModel(const TrainingParams& p, int leg) {
   if (p.forward_model == "sarn") {
-    return std::make_unique<forward_model::SarnForwardModel>(p.sarn, p.seed + leg);
+    return std::make_unique<forward_model::SarnForwardModel>(p.sarn,
+                                                             p.sarn.sarn.reservoir.seed + leg);
   }
   return std::make_unique<forward_model::AdaptiveNeuronModel>(p.adaptive_neuron);
 }
@@ -30,7 +31,7 @@ WalkRecord RecordTrainingWalk(const TrainingParams& training, const std::string&
   TrainingParams params = training;
   Validate(params);
   auto course = sim::MakeCourse("flat");
-  sim::Simulation sim(robot_xml, course->Build(params.seed), params.sim);
+  sim::Simulation sim(robot_xml, course->Build(1), params.sim);  // flat: no random terrain
   neural::LocomotionParams lp;
   lp.control_period = params.sim.control_period;
   lp.mi = neural::GaitMi(kTrainingGaits[0]);

@@ -36,8 +36,7 @@ struct TrainingParams {
   int gait_block = 2500;               // ticks per gait (paper: 2500)
   int cycles = 3;                      // wave-tetrapod-caterpillar cycles (paper: 3)
   int eval_ticks = 500;                // ticks at the end of each block for the MSE
-  std::uint64_t seed = 1;              // seed of the reservoirs (leg i uses seed + i)
-  forward_model::SarnModelParams sarn;
+  forward_model::SarnModelParams sarn;  // leg i draws its reservoir with sarn.sarn.reservoir.seed + i
   forward_model::AdaptiveNeuronParams adaptive_neuron;
   sim::SimParams sim;
 
@@ -53,7 +52,6 @@ struct TrainingParams {
        .lo = 10,
        .hi = 1000000,
        .doc = "ticks at the end of each block for the MSE"});
-    v("seed", seed, {.doc = "seed of the reservoirs (leg i: seed + i)"});
     v.Section("sarn", sarn);
     v.Section("adaptive_neuron", adaptive_neuron);
     v.Section("sim", sim);

@@ -237,17 +237,11 @@ std::string SummaryJson(const TrialParams& params, const TrialResult& r) {
 }
 
 std::string ReadRobotModel(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (fs::exists(path)) return io::ReadFile(path);
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec && fs::path(path).is_relative()) {
-    const fs::path candidate = exe.parent_path().parent_path() / path;
-    if (fs::exists(candidate)) return io::ReadFile(candidate);
-    throw UserError("robot model '" + path + "' not found (also tried '" + candidate.string() +
-                    "')");
-  }
-  throw UserError("robot model '" + path + "' not found");
+  std::filesystem::path tried;
+  const std::filesystem::path found = io::FindProjectFile(path, &tried);
+  if (!found.empty()) return io::ReadFile(found);
+  throw UserError("robot model '" + path + "' not found" +
+                  (tried.empty() ? std::string() : " (also tried '" + tried.string() + "')"));
 }
 
 }  // namespace sarnwalk::experiment

@@ -50,6 +50,18 @@ std::string ReadFile(const std::filesystem::path& path) {
   return buf.str();
 }
 
+std::filesystem::path FindProjectFile(const std::filesystem::path& path,
+                                      std::filesystem::path* tried) {
+  namespace fs = std::filesystem;
+  if (fs::exists(path)) return path;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || !path.is_relative()) return {};
+  const fs::path candidate = exe.parent_path().parent_path() / path;
+  if (tried != nullptr) *tried = candidate;
+  return fs::exists(candidate) ? candidate : fs::path();
+}
+
 std::string Table::ToCsv() const {
   std::string out;
   for (size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];

@@ -15,6 +15,12 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
 // reads a whole file; throws UserError naming the path if it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 
+// a file of the source tree (models/amos2.xml, tools/...): `path` itself if it exists, else, for a
+// relative path, the same path below the parent of the executable's folder (a build folder inside
+// the source tree). `tried` (optional) gets the second place looked at. Empty if neither exists.
+std::filesystem::path FindProjectFile(const std::filesystem::path& path,
+                                      std::filesystem::path* tried = nullptr);
+
 // a table of numbers with named columns, rendered as CSV (header line, %.9g values).
 struct Table {
   std::vector<std::string> columns;

@@ -12,6 +12,7 @@
 #include <map>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/sim/course.h"
 
@@ -67,6 +68,19 @@ TEST(Trial, SuccessAndTraverseTimeWhenTheGoalIsCrossed) {
   const TrialResult far = RunOnce("flat", "tripod", 2.0, {"length=50"});
   EXPECT_FALSE(far.success);
   EXPECT_TRUE(std::isnan(far.traverse_time_s));
+}
+
+TEST(Trial, CourseDefaultsAreDefaultsThatAConfigOverrides) {
+  const TrialParams rough = TrialDefaultsFor("rough");
+  EXPECT_EQ(rough.course, "rough");
+  EXPECT_EQ(rough.reflex.search_ctr_gain, 3.0);
+  EXPECT_EQ(rough.reflex.search_fti_max, 60.0);
+  const TrialParams stairs = TrialDefaultsFor("stairs");
+  EXPECT_EQ(stairs.reflex.search_ctr_gain, control::ReflexParams{}.search_ctr_gain);
+  TrialParams mine = TrialDefaultsFor("rough");
+  io::Configure(mine, {}, {"reflex.search_ctr_gain=1.5"});
+  EXPECT_EQ(mine.reflex.search_ctr_gain, 1.5);
+  EXPECT_EQ(mine.reflex.search_fti_gain, 3.0);
 }
 
 TEST(Trial, SameSeedGivesBitIdenticalResult) {

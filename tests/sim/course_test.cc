@@ -4,11 +4,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/sim/terrain_probe.h"
+#include "support/user_error.h"
 
 namespace sarnwalk::sim {
 namespace {
@@ -165,42 +167,113 @@ TEST(StairsCourse, CountsStepsAndRisers) {
   EXPECT_NEAR(p.Height(w.goal_x), 0.24, 1e-9);         // goal on the top landing
 }
 
-TEST(RoughCourse, HeightsWithinBoundOnLevelsAndSeededReproducible) {
-  const double max_h = 0.08;
-  const CourseWorld w = Build("rough", {}, 11);
-  Probe p(w);
-  double highest = 0;
-  int cells_high = 0, cells = 0;
-  for (double x = 0.5 + 0.075; x < 2.5; x += 0.15) {
-    for (double y = -0.8 + 0.075; y < 0.8; y += 0.15) {
-      const double h = p.Height(x, y);
-      EXPECT_LE(h, max_h + 1e-9);
-      EXPECT_GE(h, -1e-9);
-      // on one of the 4 levels 0, max/3, 2max/3, max
-      const double level = h / (max_h / 3);
-      EXPECT_NEAR(level, std::round(level), 1e-6);
-      highest = std::max(highest, h);
-      cells_high += h > 0.5 * max_h;
-      ++cells;
-    }
+// the rough6 levels as fractions of max_height
+constexpr double kRoughLevels[] = {0.0, 0.29, 0.51, 1.0};
+
+int LevelIndex(double fraction) {
+  for (int k = 0; k < 4; ++k) {
+    if (std::abs(fraction - kRoughLevels[k]) < 1e-6) return k;
   }
-  EXPECT_NEAR(highest, max_h, 1e-9);
-  EXPECT_GT(cells_high, cells / 4);       // about half the cells are on the two upper levels
-  EXPECT_NEAR(p.Height(0.3), 0.0, 1e-9);  // flat approach
-  EXPECT_NEAR(p.Height(2.7), 0.0, 1e-9);  // flat after the patch
-  // same seed, same terrain; another seed, another terrain
-  EXPECT_EQ(w.worldbody_xml, Build("rough", {}, 11).worldbody_xml);
-  const CourseWorld other = Build("rough", {}, 12);
-  EXPECT_NE(w.worldbody_xml, other.worldbody_xml);
-  Probe q(Build("rough", {}, 11));
-  for (double x = 0.55; x < 2.5; x += 0.1) EXPECT_EQ(p.Height(x, 0.1), q.Height(x, 0.1));
+  return -1;
 }
 
-TEST(RoughCourse, MaxHeightIsSettable) {
-  Probe p(Build("rough", {"max_height=0.03", "levels=2"}, 3));
+TEST(RoughCourse, CompiledSurfaceFollowsTheVertexDataOnFourLevels) {
+  const double max_h = 0.08, size = 3.0;
+  const CourseWorld w = Build("rough", {}, 11);
+  ASSERT_EQ(w.heightfields.size(), 1u);
+  const HeightfieldData& f = w.heightfields[0];
+  ASSERT_EQ(f.nrow, f.ncol);
+  const int n = f.ncol;
+  EXPECT_EQ(n, 39);  // 3 m at 7.87 cm
+  const Probe p(w);
+  const int id = mj_name2id(p.model.get(), mjOBJ_HFIELD, "rough_field");
+  ASSERT_GE(id, 0);
+  const double scale = p.model->hfield_size[4 * id + 2];
   double highest = 0;
-  for (double x = 0.5; x < 2.5; x += 0.05) highest = std::max(highest, p.Height(x, 0.05));
-  EXPECT_NEAR(highest, 0.03, 1e-9);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const double z = scale * f.data[r * n + c];
+      ASSERT_GE(LevelIndex(z / max_h), 0) << "vertex " << r << ", " << c << " at " << z << " m";
+      highest = std::max(highest, z);
+      // the compiled surface at the vertex: columns along x, rows along y, from -size/2
+      if ((r * n + c) % 7 == 0) {
+        const double x = size * (static_cast<double>(c) / (n - 1) - 0.5);
+        const double y = size * (static_cast<double>(r) / (n - 1) - 0.5);
+        EXPECT_NEAR(p.Height(x, y), z, 1e-6) << "vertex " << r << ", " << c;
+      }
+      if (r == 0 || c == 0 || r == n - 1 || c == n - 1) {
+        EXPECT_EQ(z, 0.0);  // the border at the floor
+      }
+    }
+  }
+  EXPECT_NEAR(highest, max_h, 1e-6);
+  EXPECT_NEAR(p.Height(1.6, 0.0), 0.0, 1e-9);   // flat floor around the patch
+  EXPECT_NEAR(p.Height(0.2, -1.7), 0.0, 1e-9);
+}
+
+TEST(RoughCourse, LevelsCoverTheRough6AreaShares) {
+  // over 20 terrains, the share of interior vertices on each level is near 38 / 9 / 29 / 24 %
+  double count[4] = {0, 0, 0, 0}, total = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const CourseWorld w = Build("rough", {}, seed);
+    const HeightfieldData& f = w.heightfields.at(0);
+    const double top = *std::max_element(f.data.begin(), f.data.end());
+    for (int r = 1; r + 1 < f.nrow; ++r) {
+      for (int c = 1; c + 1 < f.ncol; ++c) {
+        // data are fractions of the highest level present; every map here reaches level 1.0
+        ASSERT_FLOAT_EQ(top, 1.0f);
+        const int k = LevelIndex(f.data[r * f.ncol + c]);
+        ASSERT_GE(k, 0);
+        count[k] += 1;
+        total += 1;
+      }
+    }
+  }
+  const double shares[4] = {0.38, 0.09, 0.29, 0.24};
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(count[k] / total, shares[k], 0.08) << "level " << k;
+}
+
+TEST(RoughCourse, StartsOnAPlateauAndSucceedsOnLeavingThePatchOnAnySide) {
+  const CourseWorld w = Build("rough", {}, 11);
+  const Probe p(w);
+  EXPECT_GE(LevelIndex(w.ground_z / 0.08), 0);
+  EXPECT_DOUBLE_EQ(w.drop_allowance, w.ground_z);
+  for (double x : {-0.36, 0.0, 0.36}) {  // one grid cell inside the pad
+    for (double y : {-0.36, 0.0, 0.36}) EXPECT_NEAR(p.Height(x, y), w.ground_z, 1e-6);
+  }
+  EXPECT_DOUBLE_EQ(w.exit_half_size, 1.8);  // patch half-size 1.5 + goal_after 0.3
+  EXPECT_DOUBLE_EQ(w.goal_x, 1.8);
+  EXPECT_TRUE(ReachedGoal(w, 1.8, 0.0));
+  EXPECT_TRUE(ReachedGoal(w, 0.0, -1.8));
+  EXPECT_TRUE(ReachedGoal(w, -1.81, 0.5));
+  EXPECT_FALSE(ReachedGoal(w, 1.2, 1.7));
+  // a course without an exit square only has its goal line
+  const CourseWorld flat = Build("flat");
+  EXPECT_FALSE(ReachedGoal(flat, 0.0, -50.0));
+  EXPECT_TRUE(ReachedGoal(flat, flat.goal_x, 0.0));
+}
+
+TEST(RoughCourse, SeededReproducibleAndMaxHeightSettable) {
+  const CourseWorld a = Build("rough", {}, 11);
+  EXPECT_EQ(a.heightfields[0].data, Build("rough", {}, 11).heightfields[0].data);
+  EXPECT_NE(a.heightfields[0].data, Build("rough", {}, 12).heightfields[0].data);
+  const Probe p(Build("rough", {"max_height=0.03"}, 11));
+  double highest = 0;
+  for (double x = -1.5; x < 1.5; x += 0.02) highest = std::max(highest, p.Height(x, 0.7));
+  EXPECT_LE(highest, 0.03 + 1e-9);
+  EXPECT_GT(highest, 0.0);
+}
+
+TEST(Heightfields, AMissingOrMisSizedFieldIsAClearError) {
+  CourseWorld w = Build("rough", {}, 11);
+  CourseWorld wrong_size = w;
+  wrong_size.heightfields[0].data.pop_back();
+  EXPECT_THAT(testing::ErrorOf([&] { CompileTerrain(wrong_size); }),
+              ::testing::HasSubstr("heightfield 'rough_field' has 1520 values for 39 x 39"));
+  CourseWorld wrong_name = w;
+  wrong_name.heightfields[0].name = "nowhere";
+  EXPECT_THAT(testing::ErrorOf([&] { CompileTerrain(wrong_name); }),
+              ::testing::HasSubstr("heightfield 'nowhere' is not in the model"));
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ std::string SummaryText(const std::string& json_text) {
 }
 
 void Run(const RunArgs& args, Context& ctx) {
-  experiment::TrialParams p;
+  experiment::TrialParams p = experiment::TrialDefaultsFor(args.course);
   io::Configure(p, args.config.file, args.config.sets);
   if (ShowConfig(args.config, p)) return;
   p.course = args.course;

@@ -64,6 +64,7 @@ inline constexpr std::array<std::string_view, 3> kBackboneModeNames = {"none", "
 
 struct ReflexParams {
   double dead_band = 0.5;        // d0, error below it does not accumulate
+  // searching gains and limits; the rough course has stronger ones (experiment/trial.h)
   double search_ctr_gain = 1.0;  // g_ctr, deg per unit of S
   double search_fti_gain = 1.0;  // g_fti, deg per unit of S
   double search_ctr_max = 30.0;  // deg, largest CTr searching offset
@@ -76,7 +77,9 @@ struct ReflexParams {
   bool elevate_memory = true;    // own addition: E_prev > theta_e lifts the whole next swing
   double elevate_stance_ctr = 25.0;  // own addition: deg CTr push (+ = down) of middle/hind legs in
                                     // the stance after an elevated swing
-  std::string backbone = "none"; // backbone mode: none, gap, climb
+  // backbone mode: none, gap, climb; not a configuration key of its own: a trial sets it from its
+  // `backbone` parameter (auto = the course's default, experiment/trial.h)
+  std::string backbone = "none";
   // posture (reference 5.2 `lift_body_up`, applied by the adaptive controller in both conditions,
   // with and without forward models, from the first tick): constant offsets on every leg's CTr and
   // FTi range, + = leg down / tibia extended, like the searching offsets.
@@ -113,7 +116,6 @@ struct ReflexParams {
     v("elevate_stance_ctr", elevate_stance_ctr, {.unit = "deg", .lo = 0.0, .hi = 45.0,
                                  .doc = "own addition: CTr push (+ = down) of the middle and hind legs "
                                  "in the stance after an elevated swing (backbone climb only)"});
-    v("backbone", backbone, {.doc = "backbone-joint control", .choices = {"none", "gap", "climb"}});
     v("stance_ctr", stance_ctr, {.unit = "deg", .lo = -30.0, .hi = 45.0,
                                  .doc = "constant CTr offset of every leg (+ = down, lift_body_up)"});
     v("preroll_ticks", preroll_ticks, {.unit = "ticks", .lo = 0, .hi = 100000,

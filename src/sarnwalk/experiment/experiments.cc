@@ -13,8 +13,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
                           double duration, const ModelProvider& models) {
-  TrialParams p;
-  p.course = course;
+  TrialParams p = TrialDefaultsFor(course);
   p.controller = "adaptive";
   p.forward_model = forward_model;
   p.seed = static_cast<std::uint64_t>(seed);
@@ -33,7 +32,7 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
   };
   const CourseRun runs[] = {{"gap", "gap", {}, 120},
                             {"gap-0.25", "gap", {"width=0.25", "width2=0"}, 120},
-                            {"rough", "rough", {}, 120},
+                            {"rough", "rough", {}, 300},
                             {"obstacle", "obstacle", {}, 120},
                             {"stairs", "stairs", {}, 400},
                             {"flat", "flat", {}, 60}};

@@ -13,6 +13,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/control/controller.h"
+#include "sarnwalk/io/config.h"
 #include "sarnwalk/sim/course.h"
 
 namespace sarnwalk::experiment {
@@ -65,6 +66,17 @@ const CourseDefaults& DefaultsOf(std::string_view course) {
     if (d.course == course) return d;
   }
   return kCourseDefaults[0];
+}
+
+TrialParams TrialDefaultsFor(std::string_view course) {
+  TrialParams p;
+  std::vector<std::string> sets;
+  for (std::string_view s : DefaultsOf(course).sets) {
+    if (!s.empty()) sets.emplace_back(s);
+  }
+  io::Configure(p, {}, sets);
+  p.course = std::string(course);
+  return p;
 }
 
 std::vector<std::string> SeriesColumns() {
@@ -155,7 +167,9 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
     }
     const bool tipped =
         std::abs(frame.body_rpy[0]) > tilt_limit || std::abs(frame.body_rpy[1]) > tilt_limit;
-    const bool dropped = frame.body_position[2] < start[2] - params.fall_drop;
+    // below the start height (less the course's walkable ground below the start)
+    const bool dropped =
+        frame.body_position[2] < start[2] - params.fall_drop - world.drop_allowance;
     if (tipped || dropped) {
       r.fell = true;
       r.fall_time_s = frame.time;
@@ -164,7 +178,7 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
                               " m below its start height";
       break;
     }
-    if (!r.success && frame.body_position[0] >= world.goal_x) {
+    if (!r.success && sim::ReachedGoal(world, frame.body_position[0], frame.body_position[1])) {
       r.success = true;
       r.traverse_time_s = frame.time;
       if (params.stop_at_goal) break;

@@ -10,8 +10,10 @@
 //   fell             |roll| > fall_tilt or |pitch| > fall_tilt (tipped over), or p_z dropped more
 //                    than fall_drop below its height at the start (fell off a platform, into a
 //                    gap); the trial ends at the fall
-//   success          p_x >= goal_x (course goal line) before the duration ends, without a fall
-//   traverse_time_s  the time of the first tick with p_x >= goal_x (NaN if never)
+//   success          the goal is reached before the duration ends, without a fall: p_x >= goal_x
+//                    (the course's goal line), or, on a course with an exit square
+//                    (CourseWorld::exit_half_size > 0, rough), p leaves that square on any side
+//   traverse_time_s  the time of the first tick at the goal (NaN if never)
 //   mean_speed_m_s   distance_m / sim_time_s
 //   foot sink        penetration depth of the foot-terrain contacts at the end of each tick: the
 //                    mean over all ticks and contacts, and the maximum
@@ -86,19 +88,30 @@ struct TrialParams {
   }
 };
 
-// the paper's choice per course (section 4.2): the gait and the backbone control.
+// the paper's choice per course (section 4.2): the gait and the backbone control; and parameter
+// defaults of this project's own per course (`sets`, "section.key=value", applied to the trial's
+// defaults before a config file and --set, which override them; shown by --show-config).
+//   rough: stronger searching. The body often rests on a ridge between plateaus with the legs short
+//   of the ground; measured (sarnwalk run rough --controller adaptive --duration 300, seeds 1-20,
+//   SARN models): 17 of 20 leave the patch with 3 deg/unit and limits 45 / 60 deg, 14 of 20 with
+//   the defaults (1 deg/unit, 30 / 40 deg). On the stairs these gains fail (0 of 4 at 400 s), so
+//   they are the rough course's only.
 struct CourseDefaults {
   std::string_view course, gait, backbone;
+  std::array<std::string_view, 4> sets{};  // empty entries are unused
 };
 inline constexpr std::array<CourseDefaults, 5> kCourseDefaults = {{
-    {"flat", "tetrapod", "none"},
-    {"gap", "caterpillar", "gap"},      // caterpillar crosses gaps best; backbone tilts over the gap
-    {"rough", "tetrapod", "none"},      // tetrapod for uneven terrain, no backbone control
-    {"obstacle", "wave", "climb"},      // slow wave and reactive backbone control for climbing
-    {"stairs", "wave", "climb"},
+    {"flat", "tetrapod", "none", {}},
+    {"gap", "caterpillar", "gap", {}},  // caterpillar crosses gaps best; backbone tilts over the gap
+    {"rough", "tetrapod", "none",       // tetrapod for uneven terrain, no backbone control
+     {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
+      "reflex.search_fti_max=60"}},
+    {"obstacle", "wave", "climb", {}},  // slow wave and reactive backbone control for climbing
+    {"stairs", "wave", "climb", {}},
 }};
-// the defaults of a course (flat's for a course without an entry).
 const CourseDefaults& DefaultsOf(std::string_view course);
+// trial parameters with the course's `sets` applied to the defaults, and `course` set.
+TrialParams TrialDefaultsFor(std::string_view course);
 
 struct TrialResult {
   std::string status = "ok";        // "ok" or "unstable"

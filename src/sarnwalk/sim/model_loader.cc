@@ -1,5 +1,6 @@
 #include "sarnwalk/sim/model_loader.h"
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -64,6 +65,20 @@ mjModel* LoadModelXml(const std::string& xml, std::string* warning) {
     }
   }
   return model;
+}
+
+void WriteHeightfields(mjModel* model, const CourseWorld& world) {
+  for (const auto& h : world.heightfields) {
+    const int id = mj_name2id(model, mjOBJ_HFIELD, h.name.c_str());
+    if (id < 0) throw UserError("course: heightfield '" + h.name + "' is not in the model");
+    if (model->hfield_nrow[id] != h.nrow || model->hfield_ncol[id] != h.ncol ||
+        h.data.size() != static_cast<size_t>(h.nrow) * static_cast<size_t>(h.ncol)) {
+      throw UserError("course: heightfield '" + h.name + "' has " + std::to_string(h.data.size()) +
+                      " values for " + std::to_string(model->hfield_nrow[id]) + " x " +
+                      std::to_string(model->hfield_ncol[id]) + " vertices");
+    }
+    std::copy(h.data.begin(), h.data.end(), model->hfield_data + model->hfield_adr[id]);
+  }
 }
 
 }  // namespace sarnwalk::sim

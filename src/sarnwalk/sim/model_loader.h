@@ -24,4 +24,8 @@ std::string ComposeModelXml(const std::string& robot_xml, const CourseWorld& wor
 // Compiles are serialized by a process-wide mutex (see mujoco_messages.h).
 mjModel* LoadModelXml(const std::string& xml, std::string* warning = nullptr);
 
+// writes the course's heightfield data into a compiled model (before any mjData or render context
+// is made from it); throws UserError if an hfield is missing or its size differs.
+void WriteHeightfields(mjModel* model, const CourseWorld& world);
+
 }  // namespace sarnwalk::sim

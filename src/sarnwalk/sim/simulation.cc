@@ -50,6 +50,7 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
   model_xml_ = ComposeModelXml(robot_xml, world);
   model_.reset(LoadModelXml(model_xml_));
   mjModel* m = model_.get();
+  WriteHeightfields(m, world);
   m->opt.timestep = params_.control_period / params_.substeps;
 
   rear_body_ = RequireId(m, mjOBJ_BODY, "rear");

@@ -32,4 +32,24 @@ std::string TerrainBox(const std::string& name, double x0, double x1, double y0,
   return buf + GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
 }
 
+std::string TerrainHeightfieldAsset(const std::string& name, int nrow, int ncol, double half_x,
+                                    double half_y, double height) {
+  assert(nrow >= 2 && ncol >= 2 && height > 0);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "    <hfield name=\"%s\" nrow=\"%d\" ncol=\"%d\" size=\"%.9g %.9g %.9g 0.05\"/>\n",
+                name.c_str(), nrow, ncol, half_x, half_y, height);
+  return buf;
+}
+
+std::string TerrainHeightfield(const std::string& name, const std::string& hfield, double x,
+                               double y, const GroundParams& ground, const char* material) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "    <geom name=\"%s\" type=\"hfield\" hfield=\"%s\" pos=\"%.9g %.9g 0\""
+                " material=\"%s\"",
+                name.c_str(), hfield.c_str(), x, y, material);
+  return buf + GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+}
+
 }  // namespace sarnwalk::sim

@@ -12,7 +12,9 @@ std::string TerrainOnlyXml(const CourseWorld& world) {
 }
 
 UniqueMjModel CompileTerrain(const CourseWorld& world) {
-  return UniqueMjModel(LoadModelXml(TerrainOnlyXml(world)));
+  UniqueMjModel model(LoadModelXml(TerrainOnlyXml(world)));
+  WriteHeightfields(model.get(), world);
+  return model;
 }
 
 double SurfaceHeight(const mjModel* model, const mjData* data, double x, double y) {

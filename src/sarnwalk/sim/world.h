@@ -2,9 +2,20 @@
 // What a course contributes to the MuJoCo world around the robot (models/amos2.xml): MJCF text for
 // the terrain, where the robot starts and where the goal line is. Courses (course.h) produce it; the
 // Simulation (simulation.h) compiles robot + world into one mjModel.
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace sarnwalk::sim {
+
+// vertex heights of one <hfield> asset of the course (MuJoCo 2.2.2 has no XML attribute for
+// them): written into the compiled model by WriteHeightfields (model_loader.h).
+struct HeightfieldData {
+  std::string name;         // the <hfield> asset's name
+  int nrow = 0, ncol = 0;   // rows along y (row 0 at -y), columns along x
+  std::vector<float> data;  // nrow * ncol values in [0, 1], row-major
+};
 
 struct CourseWorld {
   std::string asset_xml;       // MJCF inside <asset> (hfields, textures, materials); may be empty
@@ -13,8 +24,22 @@ struct CourseWorld {
   double start_y = 0.0;        // m
   double start_yaw = 0.0;      // rad, 0 = walking toward +x
   double ground_z = 0.0;       // m, height of the ground under the start pose
+  double drop_allowance = 0.0;  // m, how far below ground_z the course's walkable ground goes
+                               // (a rough start plateau above the floor); added to the fall check
   double goal_x = 1.0;         // m, success when the rear-body centre passes x >= goal_x
   double region_end_x = 1.0;   // m, end of the difficult region (gap, rough patch, stairs top)
+  // m, if > 0: success also when the rear-body centre leaves the square |x - start_x|,
+  // |y - start_y| < exit_half_size, on any side (rough: a patch centred on the start)
+  double exit_half_size = 0.0;
+  std::vector<HeightfieldData> heightfields;  // data of the <hfield> assets in asset_xml
 };
+
+// whether the rear-body centre at (x, y) has reached the course's goal: the goal line, or out of
+// the exit square.
+inline bool ReachedGoal(const CourseWorld& w, double x, double y) {
+  if (x >= w.goal_x) return true;
+  return w.exit_half_size > 0.0 &&
+         std::max(std::abs(x - w.start_x), std::abs(y - w.start_y)) >= w.exit_half_size;
+}
 
 }  // namespace sarnwalk::sim

@@ -94,5 +94,29 @@ TEST(Experiments, RegistryAndConditionSummaries) {
   EXPECT_EQ(plan[5].labels.at("forward_model"), "adaptive-neuron");
 }
 
+TEST(Experiments, TheTrialsCsvGivesEveryFailureAReason) {
+  ExperimentResult r;
+  r.records.push_back({"ok", {{"labels", {{"course", "rough"}}}, {"seed", 1}, {"status", "ok"},
+                              {"success", true}, {"traverse_time_s", 42.5}, {"distance_m", 1.8},
+                              {"fell", false}, {"reason", ""}, {"sim_time_s", 42.5}}, false});
+  r.records.push_back({"late", {{"labels", {{"course", "rough"}}}, {"seed", 2}, {"status", "ok"},
+                                {"success", false}, {"traverse_time_s", nullptr},
+                                {"distance_m", 0.5}, {"fell", false}, {"reason", ""},
+                                {"sim_time_s", 300}}, false});
+  r.records.push_back({"fell", {{"labels", {{"course", "rough"}}}, {"seed", 3}, {"status", "ok"},
+                                {"success", false}, {"traverse_time_s", nullptr},
+                                {"distance_m", 0.2}, {"fell", true},
+                                {"reason", "fell: body tilt beyond 60 deg"}, {"sim_time_s", 12}},
+                       false});
+  const std::string csv = TrialsCsv(r);
+  EXPECT_NE(csv.find("ok,rough,1,ok,1,42.5,1.8,0,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("late,rough,2,ok,0,,0.5,0,timeout: goal not reached in 300 s\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("fell,rough,3,ok,0,,0.2,1,fell: body tilt beyond 60 deg\n"),
+            std::string::npos)
+      << csv;
+}
+
 }  // namespace
 }  // namespace sarnwalk::experiment

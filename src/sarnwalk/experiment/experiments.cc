@@ -163,6 +163,9 @@ std::string TrialsCsv(const ExperimentResult& result) {
       return std::isfinite(v) ? FormatNumber(v) : std::string();
     };
     std::string reason = s.value("reason", "");
+    if (reason.empty() && !s.value("success", false)) {  // ran to the end without reaching the goal
+      reason = "timeout: goal not reached in " + num("sim_time_s") + " s";
+    }
     for (char& ch : reason) {
       if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
     }

@@ -73,7 +73,8 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
                                const std::function<void(int, int)>& progress = {});
 
 // CSV of all trials: id, the labels, seed, status, success, traverse_time_s, distance_m, fell,
-// reason.
+// reason (why a failed trial failed: its fall or instability, or "timeout: goal not reached in
+// T s" for one that ran to the end).
 std::string TrialsCsv(const ExperimentResult& result);
 // {"experiment": name, "conditions": [{labels..., "trials", "successes", ...}]}; the time fields
 // are named as in the issue (mean_traverse_time_s for behaviours; mean_success_time_s and

@@ -1,16 +1,15 @@
-// The rough course (rough6-style plateaus up to 0.08 m in a 3 x 3 m patch around the start, tetrapod,
-// no backbone control): with the SARN forward models' searching and elevation the robot leaves the
-// patch in more trials than the control condition (no forward-model reflexes). Seeds 1-4 of the
-// behaviours experiment; measured (`sarnwalk experiment behaviours`, seeds 1-10): SARN 8 of 10,
-// mean 77 s; control 4 of 10, mean 111 s.
+// The rough course (rough6-style plateaus up to 0.08 m in a 3 x 3 m patch around the start,
+// tetrapod, no backbone control): with the SARN forward models' searching and elevation the robot
+// leaves the patch in more trials than the control condition (no forward-model reflexes). Seeds 1-4
+// of the behaviours experiment; measured (`sarnwalk experiment behaviours`, seeds 1-10): SARN 8 of
+// 10, mean 77 s; control 4 of 10, mean 111 s.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "support/robot.h"
-
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/experiment/trial.h"
+#include "support/robot.h"
 
 namespace sarnwalk::experiment {
 namespace {

@@ -102,13 +102,14 @@ struct CourseDefaults {
 };
 inline constexpr std::array<CourseDefaults, 5> kCourseDefaults = {{
     {"flat", "tetrapod", "none", {}},
-    {"gap", "caterpillar", "gap", {}},  // caterpillar crosses gaps best; backbone tilts over the gap
+    {"gap", "caterpillar", "gap", {}},  // caterpillar crosses gaps; backbone tilts over the gap
     {"rough", "tetrapod", "none",       // tetrapod for uneven terrain, no backbone control
      {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
       "reflex.search_fti_max=60"}},
     {"obstacle", "wave", "climb", {}},  // slow wave and reactive backbone control for climbing
     {"stairs", "wave", "climb", {}},
 }};
+// the defaults of a course (flat's for a course without an entry).
 const CourseDefaults& DefaultsOf(std::string_view course);
 // trial parameters with the course's `sets` applied to the defaults, and `course` set.
 TrialParams TrialDefaultsFor(std::string_view course);

@@ -6,10 +6,10 @@
 // original trimesh. As in the original rough-terrain simulation (reference controller.md section
 // 6, P-SIMR: a 3 x 3 m terrain centred on the robot), the patch is a square of side `size` centred
 // on the start, and a trial succeeds when the robot leaves it onto the flat floor around it, on any
-// side (CourseWorld::exit_half_size), at least `goal_after` beyond the patch's border; the goal line
-// ahead is at the same distance. The robot starts standing on a plateau: one seed is at the start,
-// and the vertices within `start_pad` of it take its level. The patch's border vertices are at 0
-// (ramps down to the floor).
+// side (CourseWorld::exit_half_size), at least `goal_after` beyond the patch's border; the goal
+// line ahead is at the same distance. The robot starts standing on a plateau: one seed is at the
+// start, and the vertices within `start_pad` of it take its level. The patch's border vertices are
+// at 0 (ramps down to the floor).
 //
 // Plateaus: seed points are placed uniformly at random over the patch, one per plateau^2 of area,
 // each with a level drawn by the shares above; every vertex takes the level of its nearest seed
@@ -48,7 +48,8 @@ struct RoughParams {
     ground.Visit(v);
     v("max_height", max_height,
       {.unit = "m", .lo = 0.0, .hi = 0.25, .doc = "height of the highest level"});
-    v("size", size, {.unit = "m", .lo = 1.0, .hi = 20.0, .doc = "side of the square patch around the start"});
+    v("size", size,
+      {.unit = "m", .lo = 1.0, .hi = 20.0, .doc = "side of the square patch around the start"});
     v("cell", cell, {.unit = "m", .lo = 0.02, .hi = 0.5, .doc = "heightfield grid spacing"});
     v("plateau", plateau, {.unit = "m", .lo = 0.05, .hi = 5.0, .doc = "typical plateau size"});
     v("start_pad", start_pad,
@@ -132,7 +133,8 @@ CourseWorld BuildRough(const RoughParams& p, std::uint64_t seed) {
 
 std::unique_ptr<Course> MakeRoughCourse() {
   return std::make_unique<ParamCourse<RoughParams>>(
-      "rough", "seeded undulating plateaus (rough6 style) up to `max_height` in a square of `size` around "
+      "rough",
+      "seeded undulating plateaus (rough6 style) up to `max_height` in a square of `size` around "
       "the start; leave it onto flat ground",
       &BuildRough);
 }

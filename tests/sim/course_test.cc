@@ -217,11 +217,8 @@ TEST(RoughCourse, LevelsCoverTheRough6AreaShares) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const CourseWorld w = Build("rough", {}, seed);
     const HeightfieldData& f = w.heightfields.at(0);
-    const double top = *std::max_element(f.data.begin(), f.data.end());
     for (int r = 1; r + 1 < f.nrow; ++r) {
       for (int c = 1; c + 1 < f.ncol; ++c) {
-        // data are fractions of the highest level present; every map here reaches level 1.0
-        ASSERT_FLOAT_EQ(top, 1.0f);
         const int k = LevelIndex(f.data[r * f.ncol + c]);
         ASSERT_GE(k, 0);
         count[k] += 1;

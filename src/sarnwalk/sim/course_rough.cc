@@ -85,17 +85,17 @@ CourseWorld BuildRough(const RoughParams& p, std::uint64_t seed) {
   }
   seeds[0].x = seeds[0].y = 0.0;
   const double start_level = kLevels[seeds[0].level];
-  // elevation rows run along y from -size/2 (MuJoCo's row 0), columns along x; the robot starts
-  // at the centre
-  std::vector<double> z(static_cast<size_t>(n * n), 0.0);
-  double top = 0;
+  // vertex heights as fractions of max_height; rows run along y from -size/2 (MuJoCo's row 0),
+  // columns along x; the robot starts at the centre
+  HeightfieldData field{.name = "rough_field", .nrow = n, .ncol = n, .data = {}};
+  std::vector<float>& z = field.data;
+  z.assign(static_cast<size_t>(n * n), 0.0f);
   for (int r = 1; r + 1 < n; ++r) {
     for (int c = 1; c + 1 < n; ++c) {
       const double x = p.size * (static_cast<double>(c) / (n - 1) - 0.5);
       const double y = p.size * (static_cast<double>(r) / (n - 1) - 0.5);
       if (std::abs(x) <= p.start_pad && std::abs(y) <= p.start_pad) {
-        z[r * n + c] = start_level;  // the robot starts standing on one plateau
-        top = std::max(top, start_level);
+        z[r * n + c] = static_cast<float>(start_level);  // the robot starts on one plateau
         continue;
       }
       double best = std::numeric_limits<double>::infinity();
@@ -104,24 +104,19 @@ CourseWorld BuildRough(const RoughParams& p, std::uint64_t seed) {
         const double d = (s.x - x) * (s.x - x) + (s.y - y) * (s.y - y);
         if (d < best) best = d, level = s.level;
       }
-      z[r * n + c] = kLevels[level];
-      top = std::max(top, kLevels[level]);
+      z[r * n + c] = static_cast<float>(kLevels[level]);
     }
   }
   CourseWorld w;
   w.asset_xml = TerrainAssets();
   w.worldbody_xml = FloorPlane(p.ground);
-  if (top > 0.0 && p.max_height > 0.0) {
-    // the data as fractions of its highest vertex, the elevation scale to match
-    HeightfieldData field{.name = "rough_field", .nrow = n, .ncol = n, .data = {}};
-    field.data.reserve(z.size());
-    for (double v : z) field.data.push_back(static_cast<float>(v / top));
+  if (p.max_height > 0.0) {
     w.heightfields.push_back(std::move(field));
     w.asset_xml += TerrainHeightfieldAsset("rough_field", n, n, 0.5 * p.size, 0.5 * p.size,
-                                           p.max_height * top);
+                                           p.max_height);
     w.worldbody_xml += TerrainHeightfield("rough", "rough_field", 0.0, 0.0, p.ground);
   }
-  w.ground_z = top > 0.0 ? p.max_height * start_level : 0.0;
+  w.ground_z = p.max_height * start_level;
   w.drop_allowance = w.ground_z;  // the floor at 0 is walkable ground
   w.region_end_x = 0.5 * p.size;
   w.goal_x = w.region_end_x + p.goal_after;

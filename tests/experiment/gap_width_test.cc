@@ -4,11 +4,10 @@
 // 0.15 m both cross: the trunk alone bridges it.
 #include <gtest/gtest.h>
 
-#include "support/robot.h"
-
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/io/files.h"
+#include "support/robot.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -22,6 +21,10 @@ TrialResult WideGap(const std::string& forward_model) {
   p.forward_model = forward_model;
   p.duration = 90.0;
   p.stop_at_goal = true;
+  // the course's own start, as the paper's fixed start position (the seeded starts of
+  // `experiment behaviours` give the statistics)
+  p.start_shift = 0.0;
+  p.start_yaw_spread = 0.0;
   if (forward_model != "none") p.models = LoadOrTrainModels("sarn", "", robot);
   return RunTrial(p, robot);
 }

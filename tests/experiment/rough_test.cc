@@ -1,8 +1,8 @@
 // The rough course (rough6-style plateaus up to 0.08 m in a 3 x 3 m patch around the start,
 // tetrapod, no backbone control): with the SARN forward models' searching and elevation the robot
 // leaves the patch in more trials than the control condition (no forward-model reflexes). Seeds 1-4
-// of the behaviours experiment; measured (`sarnwalk experiment behaviours`, seeds 1-10): SARN 8 of
-// 10, mean 77 s; control 4 of 10, mean 111 s.
+// of the behaviours experiment (seeded terrain and start pose); measured (`sarnwalk experiment
+// behaviours`, seeds 1-10): SARN 9 of 10, mean 90 s; control 6 of 10, mean 104 s.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -40,7 +40,7 @@ TEST(RoughTerrain, TheForwardModelsGetAcrossMoreOften) {
     none_ok += none.success;
   }
   EXPECT_GE(sarn_ok, 3);  // measured: 3 of 4 (seeds 1, 3, 4)
-  EXPECT_LE(none_ok, 2);  // measured: 1 of 4 (seed 3)
+  EXPECT_LE(none_ok, 2);  // measured: 2 of 4 (seeds 3, 4)
   EXPECT_GT(sarn_ok, none_ok);
 }
 

@@ -5,16 +5,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "support/robot.h"
-
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/sim/course.h"
+#include "support/robot.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -92,6 +92,39 @@ TEST(Trial, SameSeedGivesBitIdenticalResult) {
   ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
   EXPECT_EQ(a.series.rows, b.series.rows);
   EXPECT_EQ(a.series.columns.size(), a.series.rows.front().size());
+}
+
+// the seeded start pose (trial.h): moved back by [0, start_shift], turned by +-start_yaw_spread;
+// the first row of the series is the pose after the standing settle (simulation.h), a few mm off.
+TEST(Trial, SeedsDrawTheStartPoseWithinTheStatedSpreads) {
+  auto start = [](std::uint64_t seed, double shift, double yaw_spread) {
+    TrialParams p;
+    p.duration = 0.04;
+    p.record_series = true;
+    p.seed = seed;
+    p.start_shift = shift;
+    p.start_yaw_spread = yaw_spread;
+    const TrialResult r = RunTrial(p, RobotXml());
+    const auto& row = r.series.rows.front();
+    return std::array<double, 3>{row[1], row[2], row[6]};  // x, y, yaw
+  };
+  constexpr double kPos = 0.005, kYaw = 0.01;  // m, rad: the settle's drift
+  double min_x = 1, max_x = -1, min_yaw = 1, max_yaw = -1;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const auto s = start(seed, 0.1, 5.0);
+    EXPECT_GE(s[0], -0.1 - kPos);
+    EXPECT_LE(s[0], kPos);
+    EXPECT_LE(std::abs(s[2]), 5.0 * std::numbers::pi / 180.0 + kYaw);
+    min_x = std::min(min_x, s[0]), max_x = std::max(max_x, s[0]);
+    min_yaw = std::min(min_yaw, s[2]), max_yaw = std::max(max_yaw, s[2]);
+  }
+  EXPECT_GT(max_x - min_x, 0.05);  // the seeds spread over the range, not one pose
+  EXPECT_GT(max_yaw - min_yaw, 0.08);
+  EXPECT_EQ(start(3, 0.1, 5.0), start(3, 0.1, 5.0));
+  const auto fixed = start(3, 0.0, 0.0);  // no spread: the course's start
+  EXPECT_NEAR(fixed[0], 0.0, kPos);
+  EXPECT_NEAR(fixed[1], 0.0, kPos);
+  EXPECT_NEAR(fixed[2], 0.0, kYaw);
 }
 
 TEST(Trial, SeriesHasOneRowPerTickWithSensorsAndCommands) {

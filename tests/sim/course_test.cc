@@ -149,6 +149,10 @@ TEST(ObstacleCourse, StepOfTheStatedHeight) {
     EXPECT_NEAR(p.Height(0.6 - 0.01), 0.0, 1e-9);
     EXPECT_NEAR(p.Height(0.6 + 0.01), h, 1e-9);
     EXPECT_NEAR(p.Height(w.goal_x), h, 1e-9);  // the goal line is on the step
+    // the goal counts on top of the step only, not beside it after walking round its end
+    EXPECT_NEAR(p.Height(w.goal_x, 1.9), h, 1e-9);  // 4 m wide
+    EXPECT_TRUE(ReachedGoal(w, w.goal_x, 0.0, h + kWalkingBodyZ));
+    EXPECT_FALSE(ReachedGoal(w, w.goal_x, 2.5, kWalkingBodyZ));
   }
 }
 
@@ -165,6 +169,8 @@ TEST(StairsCourse, CountsStepsAndRisers) {
   for (double r : rises) EXPECT_NEAR(r, 0.06, 1e-9);
   EXPECT_NEAR(p.Height(0.6 + 0.3 * 1.5), 0.12, 1e-9);  // middle of the second tread
   EXPECT_NEAR(p.Height(w.goal_x), 0.24, 1e-9);         // goal on the top landing
+  EXPECT_TRUE(ReachedGoal(w, w.goal_x, 0.0, 0.24 + kWalkingBodyZ));
+  EXPECT_FALSE(ReachedGoal(w, w.goal_x, 0.0, 0.06 + kWalkingBodyZ));  // on the first step only
 }
 
 // the rough6 levels as fractions of max_height
@@ -207,7 +213,7 @@ TEST(RoughCourse, CompiledSurfaceFollowsTheVertexDataOnFourLevels) {
     }
   }
   EXPECT_NEAR(highest, max_h, 1e-6);
-  EXPECT_NEAR(p.Height(1.6, 0.0), 0.0, 1e-9);   // flat floor around the patch
+  EXPECT_NEAR(p.Height(1.6, 0.0), 0.0, 1e-9);  // flat floor around the patch
   EXPECT_NEAR(p.Height(0.2, -1.7), 0.0, 1e-9);
 }
 
@@ -240,14 +246,14 @@ TEST(RoughCourse, StartsOnAPlateauAndSucceedsOnLeavingThePatchOnAnySide) {
   }
   EXPECT_DOUBLE_EQ(w.exit_half_size, 1.8);  // patch half-size 1.5 + goal_after 0.3
   EXPECT_DOUBLE_EQ(w.goal_x, 1.8);
-  EXPECT_TRUE(ReachedGoal(w, 1.8, 0.0));
-  EXPECT_TRUE(ReachedGoal(w, 0.0, -1.8));
-  EXPECT_TRUE(ReachedGoal(w, -1.81, 0.5));
-  EXPECT_FALSE(ReachedGoal(w, 1.2, 1.7));
+  EXPECT_TRUE(ReachedGoal(w, 1.8, 0.0, 0.0));
+  EXPECT_TRUE(ReachedGoal(w, 0.0, -1.8, 0.0));
+  EXPECT_TRUE(ReachedGoal(w, -1.81, 0.5, 0.0));
+  EXPECT_FALSE(ReachedGoal(w, 1.2, 1.7, 0.0));
   // a course without an exit square only has its goal line
   const CourseWorld flat = Build("flat");
-  EXPECT_FALSE(ReachedGoal(flat, 0.0, -50.0));
-  EXPECT_TRUE(ReachedGoal(flat, flat.goal_x, 0.0));
+  EXPECT_FALSE(ReachedGoal(flat, 0.0, -50.0, 0.0));
+  EXPECT_TRUE(ReachedGoal(flat, flat.goal_x, 0.0, 0.0));
 }
 
 TEST(RoughCourse, SeededReproducibleAndMaxHeightSettable) {

@@ -33,7 +33,8 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
   const CourseRun runs[] = {{"gap", "gap", {}, 120},
                             {"gap-0.25", "gap", {"width=0.25", "width2=0"}, 120},
                             {"rough", "rough", {}, 300},
-                            {"obstacle", "obstacle", {}, 120},
+                            {"obstacle", "obstacle", {}, 300},
+                            {"obstacle-0.10", "obstacle", {"height=0.10"}, 300},
                             {"stairs", "stairs", {}, 400},
                             {"flat", "flat", {}, 60}};
   std::vector<SweepTrial> out;

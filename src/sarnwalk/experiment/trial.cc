@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/rng.h"
 #include "sarnwalk/control/controller.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/sim/course.h"
@@ -33,8 +34,9 @@ control::ControllerConfig ControllerConfigOf(const TrialParams& p) {
   c.climb = p.climb;
   if (p.controller == "adaptive" && p.forward_model != "none") {
     if (!p.models) {
-      throw UserError("the adaptive controller needs trained forward models (--model FILE), or "
-                      "--forward-model none for the control condition");
+      throw UserError(
+          "the adaptive controller needs trained forward models (--model FILE), or "
+          "--forward-model none for the control condition");
     }
     if ((*p.models)[0]->name() != p.forward_model) {
       throw UserError("the forward models are of kind '" + std::string((*p.models)[0]->name()) +
@@ -55,6 +57,19 @@ void AppendRow(const SensorFrame& s, const MotorCommand& cmd, std::vector<double
   for (double v : s.front_range) row.push_back(v);
   for (double v : s.leg_ir) row.push_back(v);
   for (double v : cmd) row.push_back(v);
+}
+
+// the course's start pose moved back and turned by the seeded amounts (trial.h, start pose).
+sim::CourseWorld PlaceStart(const sim::CourseWorld& world, const TrialParams& p) {
+  constexpr std::uint64_t kStartStream = 0x5354415254ULL;  // "START": not the terrain's draws
+  Rng rng(p.seed ^ kStartStream);
+  const double back = rng.Uniform(0.0, p.start_shift);
+  const double turn = rng.Uniform(-1.0, 1.0) * p.start_yaw_spread * std::numbers::pi / 180.0;
+  sim::CourseWorld placed = world;
+  placed.start_x -= back * std::cos(world.start_yaw);
+  placed.start_y -= back * std::sin(world.start_yaw);
+  placed.start_yaw += turn;
+  return placed;
 }
 
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -104,7 +119,8 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
   const sim::CourseWorld world =
       sim::MakeCourse(params.course, params.course_params)->Build(params.seed);
   auto controller = control::MakeController(params.controller, ControllerConfigOf(params));
-  sim::Simulation sim(robot_xml, world, params.sim);
+  // the goal (exit square, goal line) stays the course's; only the robot's start pose moves
+  sim::Simulation sim(robot_xml, PlaceStart(world, params), params.sim);
 
   TrialResult r;
   r.goal_x = world.goal_x;
@@ -178,7 +194,8 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
                               " m below its start height";
       break;
     }
-    if (!r.success && sim::ReachedGoal(world, frame.body_position[0], frame.body_position[1])) {
+    if (!r.success && sim::ReachedGoal(world, frame.body_position[0], frame.body_position[1],
+                                       frame.body_position[2])) {
       r.success = true;
       r.traverse_time_s = frame.time;
       if (params.stop_at_goal) break;

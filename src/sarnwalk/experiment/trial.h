@@ -10,9 +10,16 @@
 //   fell             |roll| > fall_tilt or |pitch| > fall_tilt (tipped over), or p_z dropped more
 //                    than fall_drop below its height at the start (fell off a platform, into a
 //                    gap); the trial ends at the fall
+//   start pose       the course's start, moved back along its heading by a distance drawn
+//                    uniformly from [0, start_shift] and turned by an angle drawn uniformly from
+//                    +-start_yaw_spread (own addition; the original climbing demos start yawed by
+//                    -5 deg): so the seeds of a fixed course are different trials (the CPG phase
+//                    at the first contact with the obstacle, the angle of approach), not one run
+//                    repeated. Drawn from the seed on a stream of its own (not the terrain's).
 //   success          the goal is reached before the duration ends, without a fall: p_x >= goal_x
 //                    (the course's goal line), or, on a course with an exit square
-//                    (CourseWorld::exit_half_size > 0, rough), p leaves that square on any side
+//                    (CourseWorld::exit_half_size > 0, rough), p leaves that square on any side;
+//                    p_z >= CourseWorld::goal_min_z (on top of an obstacle or the stairs)
 //   traverse_time_s  the time of the first tick at the goal (NaN if never)
 //   mean_speed_m_s   distance_m / sim_time_s
 //   foot sink        penetration depth of the foot-terrain contacts at the end of each tick: the
@@ -39,6 +46,8 @@ struct TrialParams {
   std::string gait;                        // gait name (neural/gaits.h); "" = the course's default
   double duration = 20.0;                  // s of simulated time
   std::uint64_t seed = 1;                  // random terrain (and any other randomness)
+  double start_shift = 0.1;                // m, largest seeded move back of the start
+  double start_yaw_spread = 5.0;           // deg, largest seeded turn of the start heading
   bool record_series = false;              // keep the per-tick time series
   bool stop_at_goal = false;               // end the trial when the goal line is crossed
   double fall_tilt_deg = 60.0;             // deg, |roll| or |pitch| beyond it is a fall
@@ -65,7 +74,17 @@ struct TrialParams {
        .hi = 3600.0,
        .lo_open = true,
        .doc = "simulated time of the trial"});
-    v("seed", seed, {.unit = "", .doc = "seed of the random terrain"});
+    v("seed", seed, {.unit = "", .doc = "seed of the random terrain and the start pose"});
+    v("start_shift", start_shift,
+      {.unit = "m",
+       .lo = 0.0,
+       .hi = 0.5,
+       .doc = "the start moves back by a seeded distance up to this"});
+    v("start_yaw_spread", start_yaw_spread,
+      {.unit = "deg",
+       .lo = 0.0,
+       .hi = 45.0,
+       .doc = "the start heading turns by a seeded angle within +- this"});
     v("record_series", record_series, {.unit = "", .doc = "keep the per-tick time series"});
     v("stop_at_goal", stop_at_goal, {.doc = "end the trial when the goal line is crossed"});
     v("fall_tilt_deg", fall_tilt_deg,
@@ -76,12 +95,14 @@ struct TrialParams {
        .hi = 10.0,
        .doc = "body drop below its start height that counts as a fall"});
     v.Section("sim", sim);
-    v("forward_model", forward_model, {.doc = "forward model of the adaptive controller",
-                                       .choices = {"sarn", "adaptive-neuron", "none"}});
-    v("backbone", backbone, {.doc = "backbone control of the adaptive controller",
-                             .choices = {"auto", "none", "gap", "climb"}});
-    v("warmup_ticks", warmup_ticks, {.unit = "ticks", .lo = 0, .hi = 1000000,
-                                     .doc = "ticks before the reflexes act"});
+    v("forward_model", forward_model,
+      {.doc = "forward model of the adaptive controller",
+       .choices = {"sarn", "adaptive-neuron", "none"}});
+    v("backbone", backbone,
+      {.doc = "backbone control of the adaptive controller",
+       .choices = {"auto", "none", "gap", "climb"}});
+    v("warmup_ticks", warmup_ticks,
+      {.unit = "ticks", .lo = 0, .hi = 1000000, .doc = "ticks before the reflexes act"});
     v.Section("reflex", reflex);
     v.Section("gap", gap);
     v.Section("climb", climb);
@@ -103,7 +124,8 @@ struct CourseDefaults {
 inline constexpr std::array<CourseDefaults, 5> kCourseDefaults = {{
     {"flat", "tetrapod", "none", {}},
     {"gap", "caterpillar", "gap", {}},  // caterpillar crosses gaps; backbone tilts over the gap
-    {"rough", "tetrapod", "none",       // tetrapod for uneven terrain, no backbone control
+    // tetrapod for uneven terrain, no backbone control
+    {"rough", "tetrapod", "none",
      {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
       "reflex.search_fti_max=60"}},
     {"obstacle", "wave", "climb", {}},  // slow wave and reactive backbone control for climbing

@@ -16,6 +16,7 @@ struct StairsParams {
   int steps = 5;            // number of steps
   double distance = 0.6;    // m, start to the first riser
   double landing = 1.5;     // m, top landing after the last riser
+  double width = 4.0;       // m, across the path (wide: the robot may turn at a face)
   double goal_after = 0.5;  // m, goal line beyond the last riser
 
   template <class V>
@@ -27,6 +28,7 @@ struct StairsParams {
     v("distance", distance,
       {.unit = "m", .lo = 0.3, .hi = 10.0, .doc = "start to the first riser"});
     v("landing", landing, {.unit = "m", .lo = 0.6, .hi = 20.0, .doc = "top landing length"});
+    v("width", width, {.unit = "m", .lo = 0.5, .hi = 20.0, .doc = "extent across the path"});
     v("goal_after", goal_after,
       {.unit = "m", .lo = 0.0, .hi = 10.0, .doc = "goal line beyond the last riser"});
   }
@@ -41,12 +43,15 @@ CourseWorld BuildStairs(const StairsParams& p, std::uint64_t /*seed*/) {
   for (int i = 0; i < p.steps; ++i) {
     const double x0 = p.distance + i * p.tread;
     const double x1 = i + 1 < p.steps ? x0 + p.tread : end_x;
-    w.worldbody_xml += TerrainBox("stairs_step" + std::to_string(i), x0, x1, -1.0, 1.0, 0.0,
-                                  (i + 1) * p.riser, p.ground);
+    w.worldbody_xml += TerrainBox("stairs_step" + std::to_string(i), x0, x1, -0.5 * p.width,
+                                  0.5 * p.width, 0.0, (i + 1) * p.riser, p.ground);
   }
   w.ground_z = 0.0;
   w.region_end_x = top_x;
   w.goal_x = top_x + std::min(p.goal_after, p.landing);
+  // on top: the rear-body centre walks about kWalkingBodyZ above the ground; halfway up the
+  // climb is the threshold, so walking round the end of the step to the goal line does not count
+  w.goal_min_z = kWalkingBodyZ + 0.5 * (p.steps * p.riser);
   return w;
 }
 

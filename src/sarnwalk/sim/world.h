@@ -1,9 +1,10 @@
 #pragma once
 // What a course contributes to the MuJoCo world around the robot (models/amos2.xml): MJCF text for
-// the terrain, where the robot starts and where the goal line is. Courses (course.h) produce it; the
-// Simulation (simulation.h) compiles robot + world into one mjModel.
+// the terrain, where the robot starts and where the goal line is. Courses (course.h) produce it;
+// the Simulation (simulation.h) compiles robot + world into one mjModel.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,26 +18,34 @@ struct HeightfieldData {
   std::vector<float> data;  // nrow * ncol values in [0, 1], row-major
 };
 
+// m, height of the rear-body centre above the ground while the robot walks on flat ground (0.043 m
+// standing, 0.04-0.07 m walking: `sarnwalk run flat --controller adaptive --out DIR`, series.csv z)
+inline constexpr double kWalkingBodyZ = 0.05;
+
 struct CourseWorld {
-  std::string asset_xml;       // MJCF inside <asset> (hfields, textures, materials); may be empty
-  std::string worldbody_xml;   // MJCF inside <worldbody>: static terrain geoms (boxes, hfields, ...)
-  double start_x = 0.0;        // m, robot (rear-body centre) start position
-  double start_y = 0.0;        // m
-  double start_yaw = 0.0;      // rad, 0 = walking toward +x
-  double ground_z = 0.0;       // m, height of the ground under the start pose
+  std::string asset_xml;      // MJCF inside <asset> (hfields, textures, materials); may be empty
+  std::string worldbody_xml;  // MJCF inside <worldbody>: static terrain geoms (boxes, hfields, ...)
+  double start_x = 0.0;       // m, robot (rear-body centre) start position
+  double start_y = 0.0;       // m
+  double start_yaw = 0.0;     // rad, 0 = walking toward +x
+  double ground_z = 0.0;      // m, height of the ground under the start pose
   double drop_allowance = 0.0;  // m, how far below ground_z the course's walkable ground goes
-                               // (a rough start plateau above the floor); added to the fall check
-  double goal_x = 1.0;         // m, success when the rear-body centre passes x >= goal_x
-  double region_end_x = 1.0;   // m, end of the difficult region (gap, rough patch, stairs top)
+                                // (a rough start plateau above the floor); added to the fall check
+  double goal_x = 1.0;          // m, success when the rear-body centre passes x >= goal_x
+  double region_end_x = 1.0;    // m, end of the difficult region (gap, rough patch, stairs top)
   // m, if > 0: success also when the rear-body centre leaves the square |x - start_x|,
   // |y - start_y| < exit_half_size, on any side (rough: a patch centred on the start)
   double exit_half_size = 0.0;
+  // m: the rear-body centre must also be at least this high at the goal (obstacle, stairs: on
+  // top, not beside the step after walking round its end); -inf = no height condition
+  double goal_min_z = -std::numeric_limits<double>::infinity();
   std::vector<HeightfieldData> heightfields;  // data of the <hfield> assets in asset_xml
 };
 
-// whether the rear-body centre at (x, y) has reached the course's goal: the goal line, or out of
-// the exit square.
-inline bool ReachedGoal(const CourseWorld& w, double x, double y) {
+// whether the rear-body centre at (x, y, z) has reached the course's goal: the goal line, or out
+// of the exit square, at least goal_min_z high.
+inline bool ReachedGoal(const CourseWorld& w, double x, double y, double z) {
+  if (z < w.goal_min_z) return false;
   if (x >= w.goal_x) return true;
   return w.exit_half_size > 0.0 &&
          std::max(std::abs(x - w.start_x), std::abs(y - w.start_y)) >= w.exit_half_size;

@@ -49,8 +49,8 @@ CourseWorld BuildStairs(const StairsParams& p, std::uint64_t /*seed*/) {
   w.ground_z = 0.0;
   w.region_end_x = top_x;
   w.goal_x = top_x + std::min(p.goal_after, p.landing);
-  // on top: the rear-body centre walks about kWalkingBodyZ above the ground; halfway up the
-  // climb is the threshold, so walking round the end of the step to the goal line does not count
+  // on top: the rear-body centre walks about kWalkingBodyZ above the ground; half the height of
+  // the stairs is the threshold, so walking round their end to the goal line does not count
   w.goal_min_z = kWalkingBodyZ + 0.5 * (p.steps * p.riser);
   return w;
 }

@@ -10,16 +10,12 @@
 
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/experiment/trial.h"
-#include "sarnwalk/io/files.h"
+#include "support/robot.h"
 
 namespace sarnwalk::experiment {
 namespace {
 
-const std::string& RobotXml() {
-  static const std::string xml =
-      io::ReadFile(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
-  return xml;
-}
+using testing::RobotXml;
 
 std::shared_ptr<const forward_model::LegModels> Models() {
   static const auto models = LoadOrTrainModels("sarn", "", RobotXml());

@@ -18,8 +18,9 @@ struct HeightfieldData {
   std::vector<float> data;  // nrow * ncol values in [0, 1], row-major
 };
 
-// m, height of the rear-body centre above the ground while the robot walks on flat ground (0.043 m
-// standing, 0.04-0.07 m walking: `sarnwalk run flat --controller adaptive --out DIR`, series.csv z)
+// m, about the height of the rear-body centre above the ground while the robot walks on flat ground
+// (0.043 m standing, 0.041-0.045 m walking: `sarnwalk run flat --controller adaptive --gait tetrapod
+// --duration 60 --out DIR`, series.csv z), rounded up
 inline constexpr double kWalkingBodyZ = 0.05;
 
 struct CourseWorld {

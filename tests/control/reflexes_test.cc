@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "sarnwalk/common/error.h"
+
 namespace sarnwalk::control {
 namespace {
 
@@ -13,10 +17,11 @@ struct Harness {
   GapParams gap;
   ClimbParams climb;
   BackboneMode mode = BackboneMode::kNone;
+  ReflexRule rule = ReflexRule::kDeadBand;
   ReflexState state;
   neural::LegAdaptation out;
   void Tick(const Legs& rf, const Legs& fc, const Legs& ctr, std::array<double, 2> range = {0, 0}) {
-    StepReflexes(reflex, gap, climb, mode, rf, fc, ctr, range, state, out);
+    StepReflexes(reflex, gap, climb, mode, rule, rf, fc, ctr, range, state, out);
   }
 };
 
@@ -91,6 +96,80 @@ TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
       ASSERT_EQ(h.out.fti_offset_deg[l], 0.0);
     }
     ASSERT_NEAR(h.out.backbone, neural::kBackboneNormal, kEps);
+  }
+}
+
+// the manoonpong2013 rule (reflexes.h), against the closed form of its low-passed foot signal:
+// a foot that expects contact (RF = 1) and feels none from a settled stance (f = -1) has
+// f_n = 1 - 2 0.8^n, e_n = f_n + 1, so S_n = 2n - 8 (1 - 0.8^n).
+TEST(Reflexes, Manoonpong2013SearchingAccumulatesTheFilteredErrorWithoutDeadBand) {
+  Harness h;
+  h.rule = ReflexRule::kManoonpong2013;
+  Legs rf = All(1.0), fc = All(1.0);
+  fc[kR0] = fc[kL2] = 0.0;
+  for (int n = 1; n <= 12; ++n) {
+    h.Tick(rf, fc, All(-1.0));
+    const double s = 2.0 * n - 8.0 * (1.0 - std::pow(0.8, n));
+    ASSERT_NEAR(h.state.legs[kR0].search, s, 1e-9) << n;
+    ASSERT_NEAR(h.out.ctr_offset_deg[kR0], std::min(s * 115.0 / 230.0, 30.0), 1e-9) << n;
+    ASSERT_NEAR(h.out.fti_offset_deg[kR0], std::min(s * 110.0 / 230.0, 40.0), 1e-9) << n;
+    // hind leg: the original's max_c_offset + 40
+    ASSERT_NEAR(h.out.ctr_offset_deg[kL2], std::min(s * 115.0 / 270.0, 30.0 * 230.0 / 270.0), 1e-9);
+    ASSERT_EQ(h.out.ctr_offset_deg[kR1], 0.0);  // feels what it expects: no error at all
+  }
+  // the first ticks are inside the other rule's dead band and threshold: this rule acts at once
+  Harness d;
+  for (int n = 0; n < 2; ++n) d.Tick(rf, fc, All(-1.0));
+  EXPECT_EQ(d.out.ctr_offset_deg[kR0], 0.0);
+  // swing resets S
+  Legs swing = All(-1.0);
+  swing[kR0] = 0.5;
+  h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.state.legs[kR0].search, 0.0);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
+}
+
+// elevation: a swinging foot that expects no contact (RF = 0) from a settled swing (f = 1) and
+// touches (FC = 1): f_n = 2 0.8^n - 1, e_n = f_n - 1 = 2 0.8^n - 2 < 0, E_n = sum |e_k|; E_1 = 0.4
+// stays below 0.7, E_2 = 0.4 + 0.72 lifts the leg; a positive e clears E.
+TEST(Reflexes, Manoonpong2013ElevationAccumulatesNegativeErrorAndClearsOnPositive) {
+  Harness h;
+  h.rule = ReflexRule::kManoonpong2013;
+  Legs swing = All(0.5), rf = All(0.0), fc = All(0.0);
+  // from contact (f = -1) the lag of the filter alone is negative error: f_n = 1 - 2 0.8^n,
+  // e_n = -2 0.8^n, E_n = 8 (1 - 0.8^n) (the original's elevation fired after every lift-off)
+  for (int n = 1; n <= 200; ++n) h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kL1].foot_signal, 1.0, 1e-12);
+  EXPECT_NEAR(h.state.legs[kL1].elevate, 8.0, 1e-9);
+  h.Tick(All(1.0), fc, swing);  // one tick of positive error clears E
+  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  fc[kL1] = 1.0;
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kL1].elevate, 0.4, 1e-9);
+  EXPECT_EQ(h.out.ctr_offset_deg[kL1], 0.0);
+  h.Tick(rf, fc, swing);
+  EXPECT_NEAR(h.state.legs[kL1].elevate, 0.4 + 0.72, 1e-9);
+  EXPECT_TRUE(h.out.elevator[kL1]);  // the original elevator: commands set, TC frozen
+  EXPECT_FALSE(h.out.elevator[kL0]);
+  EXPECT_EQ(h.out.elevator_ctr_cmd, 1.0);
+  EXPECT_EQ(h.out.elevator_fti_cmd, 0.8);
+  EXPECT_EQ(h.out.ctr_offset_deg[kL1], 0.0);
+  // now the model expects contact (RF = 1) while the foot is down-ish: e = 2 - (1 - f) > 0
+  rf[kL1] = 1.0;
+  h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  EXPECT_FALSE(h.out.elevator[kL1]);
+}
+
+TEST(Reflexes, ParsesTheRuleNamesAndRejectsOthers) {
+  EXPECT_EQ(ParseReflexRule("auto"), ReflexRule::kAuto);
+  EXPECT_EQ(ParseReflexRule("dead-band"), ReflexRule::kDeadBand);
+  EXPECT_EQ(ParseReflexRule("manoonpong2013"), ReflexRule::kManoonpong2013);
+  try {
+    ParseReflexRule("pid");
+    FAIL() << "no error for an unknown rule";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "unknown reflex rule 'pid'; valid: auto, dead-band, manoonpong2013");
   }
 }
 
@@ -201,6 +280,7 @@ TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
 }  // namespace sarnwalk::control
 
 #include "sarnwalk/control/adaptive_controller.h"
+#include "sarnwalk/forward_model/adaptive_neuron.h"
 
 namespace sarnwalk::control {
 namespace {
@@ -218,6 +298,23 @@ TEST(AdaptiveController, RejectsANanSensorWithAClearMessage) {
   } catch (const UserError& e) {
     EXPECT_STREQ(e.what(), "sensor foot_contact R2 must be in [0, 1], got nan");
   }
+}
+
+TEST(AdaptiveController, TheAutoRuleIsTheForwardModelsOwnAndTheControlConditionHasNoLegReflexes) {
+  forward_model::LegModels an;
+  for (auto& m : an) m = std::make_unique<forward_model::AdaptiveNeuronModel>();
+  ControllerConfig config;
+  config.forward_models = &an;
+  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kManoonpong2013);
+  config.reflex.rule = "dead-band";
+  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDeadBand);
+  // without forward models the prediction is the contact: only the dead-band rule makes that
+  // zero error, whatever the rule asked for
+  config.forward_models = nullptr;
+  config.reflex.rule = "manoonpong2013";
+  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDeadBand);
+  config.reflex.rule = "pid";
+  EXPECT_THROW(AdaptiveController{config}, UserError);
 }
 
 }  // namespace

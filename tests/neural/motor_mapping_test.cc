@@ -57,6 +57,26 @@ TEST(MotorMapping, OffsetsShiftTheRangeAndCommandsAreClipped) {
   EXPECT_EQ(cmd[kBJ], 1.0);
 }
 
+TEST(MotorMapping, TheElevatorSetsCtrAndFtiAndFreezesTc) {
+  Premotor pm;
+  pm.tc.fill(0.5);
+  LegAdaptation adapt;
+  MotorCommand cmd;
+  MapToMotors(pm, adapt, cmd);
+  const double tc_before = cmd[kTR1];
+  pm.tc.fill(-0.5);  // the CPG moves on
+  adapt.elevator[kR1] = true;
+  adapt.ctr_offset_deg[kR1] = 10.0;  // ignored while the elevator acts
+  MapToMotors(pm, adapt, cmd);
+  EXPECT_EQ(cmd[kTR1], tc_before);  // frozen at the previous command
+  EXPECT_EQ(cmd[kCR1], 1.0);        // fully up (75 deg)
+  EXPECT_EQ(cmd[kFR1], 0.8);
+  EXPECT_NEAR(cmd[kTR0], MapJoint(kTcFrontMap, -0.5, 0), kEps);  // other legs follow the CPG
+  adapt.elevator_fti_cmd = 3.0;  // clipped like every command
+  MapToMotors(pm, adapt, cmd);
+  EXPECT_EQ(cmd[kFR1], 1.0);
+}
+
 TEST(MotorMapping, DefaultBackboneIsTheNormalPosition) {
   MotorCommand cmd;
   MapToMotors(Premotor{}, LegAdaptation{}, cmd);

@@ -39,6 +39,15 @@ AdaptiveController::AdaptiveController(const ControllerConfig& config)
       models_[i]->SelectGait(slot);
     }
   }
+  rule_ = ParseReflexRule(config.reflex.rule);
+  if (!models_[0]) {
+    // the control condition: the prediction is the contact itself (Step), which only the
+    // dead-band rule turns into zero error whatever `rule` says
+    rule_ = ReflexRule::kDeadBand;
+  } else if (rule_ == ReflexRule::kAuto) {  // the rule of the forward models (reflexes.h)
+    const bool an = models_[0]->name() == "adaptive-neuron";
+    rule_ = an ? ReflexRule::kManoonpong2013 : ReflexRule::kDeadBand;
+  }
   Reset();
 }
 
@@ -68,8 +77,8 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     // without forward models every prediction equals the contact: no error, no leg reflexes; the
     // range-sensor backbone control (climb mode) still acts, so both conditions share it
     const auto& rf = has_forward_models() ? rf_ : sensors.foot_contact;
-    StepReflexes(params_.reflex, params_.gap, params_.climb, mode_, rf, sensors.foot_contact, ctr_,
-                 sensors.front_range, reflex_, adaptation_);
+    StepReflexes(params_.reflex, params_.gap, params_.climb, mode_, rule_, rf,
+                 sensors.foot_contact, ctr_, sensors.front_range, reflex_, adaptation_);
     if (ticks_ < params_.warmup_ticks) adaptation_ = neural::LegAdaptation{};
   }
   // the posture offsets (lift_body_up) act from the first tick in both conditions

@@ -49,10 +49,12 @@ class AdaptiveController final : public Controller {
   const std::array<double, kNumLegs>& prediction() const { return rf_; }
   const neural::LocomotionNetwork& network() const { return network_; }
   bool has_forward_models() const { return static_cast<bool>(models_[0]); }
+  ReflexRule reflex_rule() const { return rule_; }
 
  private:
   ControllerConfig params_;
   BackboneMode mode_;
+  ReflexRule rule_;  // resolved: never kAuto
   neural::LocomotionNetwork network_;
   LegModels models_;
   ReflexState reflex_;

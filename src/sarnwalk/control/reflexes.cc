@@ -1,6 +1,7 @@
 #include "sarnwalk/control/reflexes.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "sarnwalk/common/error.h"
@@ -14,9 +15,18 @@ BackboneMode ParseBackboneMode(std::string_view name) {
   throw UserError("unknown backbone mode '" + std::string(name) + "'; valid: none, gap, climb");
 }
 
+ReflexRule ParseReflexRule(std::string_view name) {
+  for (size_t i = 0; i < kReflexRuleNames.size(); ++i) {
+    if (kReflexRuleNames[i] == name) return static_cast<ReflexRule>(i);
+  }
+  throw UserError("unknown reflex rule '" + std::string(name) +
+                  "'; valid: auto, dead-band, manoonpong2013");
+}
+
 namespace {
 
-void StepLeg(const ReflexParams& p, double rf, double fc, double ctr_premotor, LegReflexState& s) {
+void StepLeg(const ReflexParams& p, ReflexRule rule, double rf, double fc, double ctr_premotor,
+             LegReflexState& s) {
   const bool swing = ctr_premotor > -1.0;
   if (swing && !s.swing) {  // start of a swing: reset, remember the stance's peak
     s.search_peak_prev = s.search_peak;
@@ -27,6 +37,20 @@ void StepLeg(const ReflexParams& p, double rf, double fc, double ctr_premotor, L
   }
   s.swing = swing;
   s.delta = rf - fc;
+  if (rule == ReflexRule::kManoonpong2013) {
+    s.foot_signal = p.an_foot_filter * (1.0 - 2.0 * fc) + (1.0 - p.an_foot_filter) * s.foot_signal;
+    const double e = 2.0 * rf - (1.0 - s.foot_signal);  // f - o_f
+    if (!swing) {
+      s.search += std::fabs(e);
+      s.search_peak = std::max(s.search_peak, s.search);
+    }
+    if (e < 0) {
+      s.elevate += -e;
+    } else if (e > 0) {
+      s.elevate = 0;
+    }
+    return;
+  }
   if (swing) {
     s.elevate += std::max(-s.delta - p.dead_band, 0.0);
   } else {
@@ -38,13 +62,17 @@ void StepLeg(const ReflexParams& p, double rf, double fc, double ctr_premotor, L
 }  // namespace
 
 void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbParams& climb,
-                  BackboneMode mode, const std::array<double, kNumLegs>& rf,
+                  BackboneMode mode, ReflexRule rule, const std::array<double, kNumLegs>& rf,
                   const std::array<double, kNumLegs>& fc,
                   const std::array<double, kNumLegs>& ctr_premotor,
                   const std::array<double, 2>& front_range, ReflexState& state,
                   neural::LegAdaptation& out) {
+  assert(rule != ReflexRule::kAuto);
   out = neural::LegAdaptation{};
-  for (int i = 0; i < kNumLegs; ++i) StepLeg(reflex, rf[i], fc[i], ctr_premotor[i], state.legs[i]);
+  for (int i = 0; i < kNumLegs; ++i) {
+    StepLeg(reflex, rule, rf[i], fc[i], ctr_premotor[i], state.legs[i]);
+  }
+  const bool an = rule == ReflexRule::kManoonpong2013;
 
   if (mode == BackboneMode::kGap) {
     const auto& r0 = state.legs[kR0];
@@ -75,25 +103,37 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
 
   for (int i = 0; i < kNumLegs; ++i) {
     auto& s = state.legs[i];
-    const double hind = LegPosition(static_cast<Leg>(i)) == 2 ? reflex.hind_gain : 1.0;
+    const bool hind_leg = LegPosition(static_cast<Leg>(i)) == 2;
+    const double hind = hind_leg ? (an ? reflex.an_hind_factor : reflex.hind_gain) : 1.0;
     if (!s.swing) {
-      const double a = std::max(s.search - reflex.search_threshold, 0.0);
-      out.ctr_offset_deg[i] = hind * std::min(reflex.search_ctr_gain * a, reflex.search_ctr_max);
-      out.fti_offset_deg[i] = hind * std::min(reflex.search_fti_gain * a, reflex.search_fti_max);
+      const double a = an ? s.search : std::max(s.search - reflex.search_threshold, 0.0);
+      const double ctr_gain = an ? reflex.an_ctr_gain : reflex.search_ctr_gain;
+      const double fti_gain = an ? reflex.an_fti_gain : reflex.search_fti_gain;
+      out.ctr_offset_deg[i] = hind * std::min(ctr_gain * a, reflex.search_ctr_max);
+      out.fti_offset_deg[i] = hind * std::min(fti_gain * a, reflex.search_fti_max);
       // own addition (climb mode only): a middle or hind leg pushes the body up in the stance
       // after an elevated swing
       if (mode == BackboneMode::kClimb && s.elevating && LegPosition(static_cast<Leg>(i)) > 0) {
         out.ctr_offset_deg[i] += reflex.elevate_stance_ctr;
       }
-    } else {
+    } else if (!an) {
       s.elevating = s.elevate > reflex.elevate_threshold ||
-                     (reflex.elevate_memory && s.elevate_prev > reflex.elevate_threshold);
+                    (reflex.elevate_memory && s.elevate_prev > reflex.elevate_threshold);
       if (s.elevating) {
         out.ctr_offset_deg[i] = -reflex.elevate_ctr;
         out.fti_offset_deg[i] = reflex.elevate_fti;
       }
     }
+    if (an && s.elevate > reflex.an_elevate_threshold) {  // the original elevator, in any phase
+      s.elevating = true;
+      out.elevator[i] = true;
+      out.ctr_offset_deg[i] = out.fti_offset_deg[i] = 0.0;
+    } else if (an) {
+      s.elevating = false;
+    }
   }
+  out.elevator_ctr_cmd = reflex.an_elevator_ctr_cmd;
+  out.elevator_fti_cmd = reflex.an_elevator_fti_cmd;
 
   double bj = 0;
   if (mode == BackboneMode::kClimb) {

@@ -46,6 +46,26 @@
 //   time-outs: k > t_up -> tilt down (-down_bj), k > t_down -> back to normal, k > t_reset -> k = 0.
 //   Searching and elevation are off in this mode (as in the original gap controller).
 //
+// Two rules turn Delta into S and E (`rule`; "auto" = the rule of the forward model in use):
+//   dead-band (for the SARN models, above): the raw contact, a dead band d0, a threshold theta_s.
+//   manoonpong2013 (for the adaptive-neuron models: the rule of the controller they come from,
+//   Manoonpong et al. 2013, reference controller.md 5.2-5.3, P-EACH `switchon_less_reflexes`),
+//   in the original's units e = f - o_f in [-2, 2], f the low-passed foot signal:
+//     f(t) = a (1 - 2 FC(t)) + (1 - a) f(t-1),  a = an_foot_filter = 0.2
+//     e(t) = 2 (RF(t) - (1 - f(t)) / 2)          (= f - o_f with RF = (1 - o_f) / 2)
+//     S(t) = S(t-1) + |e(t)| in stance, reset at the start of swing (no dead band, no threshold)
+//     CTr offset = an_ctr_gain S = 115/230 deg per unit, FTi offset = an_fti_gain S = 110/230,
+//     hind legs x an_hind_factor = 230/270 (the original's max_c_offset + 40); capped at
+//     search_ctr_max / search_fti_max like the other rule (the original had only the joint range)
+//     E(t) = E(t-1) + |e(t)| while e < 0, E = 0 while e > 0 and at the start of swing;
+//     while E > an_elevate_threshold = 0.7 (the simulation value) the original elevator acts: CTr
+//     command an_elevator_ctr_cmd = 1 (the leg fully up), FTi command an_elevator_fti_cmd = 0.8,
+//     TC frozen at its previous command (neural::LegAdaptation::elevator); no elevation memory.
+//     With the filter's lag E passes 0.7 after nearly every lift-off (the foot signal still says
+//     "contact" once the model says "swing"), so this elevator acts in most swings on flat ground.
+//   The stance/swing test is the same for both (the CTr efference copy at -1 = stance; the original
+//   reset at m_C > -0.7).
+//
 // Climbing (reactive backbone control after Goldschmidt et al. 2014; reference 6.3):
 //   n0(t) = lp n0(t-1) + (1 - lp) max(US_right, US_left)     (range sensors, 1 = near)
 //   n1 = 1 if both front feet have lost contact (FC < 0.5) and n0 < 0.1, else 0
@@ -62,7 +82,13 @@ namespace sarnwalk::control {
 enum class BackboneMode : int { kNone, kGap, kClimb, kCount };
 inline constexpr std::array<std::string_view, 3> kBackboneModeNames = {"none", "gap", "climb"};
 
+// how Delta accumulates (above); kAuto is resolved by the controller from its forward models.
+enum class ReflexRule : int { kAuto, kDeadBand, kManoonpong2013 };
+inline constexpr std::array<std::string_view, 3> kReflexRuleNames = {"auto", "dead-band",
+                                                                     "manoonpong2013"};
+
 struct ReflexParams {
+  std::string rule = "auto";     // auto, dead-band, manoonpong2013 (above)
   double dead_band = 0.5;        // d0, error below it does not accumulate
   // searching gains and limits; the rough course has stronger ones (experiment/trial.h)
   double search_ctr_gain = 1.0;  // g_ctr, deg per unit of S
@@ -90,9 +116,20 @@ struct ReflexParams {
   // settle), in both conditions; without it the reservoirs' start transient (prediction MSE > 1
   // for ~400 ticks) fills the accumulators on flat ground.
   int preroll_ticks = 600;       // ticks
+  // the manoonpong2013 rule (above)
+  double an_foot_filter = 0.2;         // a, weight of the new contact in the low-passed foot signal
+  double an_ctr_gain = 115.0 / 230.0;  // deg CTr per unit of S (|e| units)
+  double an_fti_gain = 110.0 / 230.0;  // deg FTi per unit of S
+  double an_hind_factor = 230.0 / 270.0;
+  double an_elevate_threshold = 0.7;   // E above it lifts the leg
+  double an_elevator_ctr_cmd = 1.0;    // normalized CTr command of the elevator
+  double an_elevator_fti_cmd = 0.8;    // normalized FTi command of the elevator
 
   template <class V>
   void Visit(V& v) {
+    v("rule", rule, {.doc = "how the prediction error accumulates (auto: the forward model's own, "
+                            "sarn dead-band, adaptive-neuron manoonpong2013)",
+                     .choices = {"auto", "dead-band", "manoonpong2013"}});
     v("dead_band", dead_band, {.lo = 0.0, .hi = 1.0, .doc = "error below it does not accumulate"});
     v("search_ctr_gain", search_ctr_gain, {.unit = "deg", .lo = 0.0, .hi = 100.0,
                                            .doc = "CTr searching offset per unit accumulated error"});
@@ -122,6 +159,24 @@ struct ReflexParams {
                                        .doc = "network and forward-model ticks before the first command"});
     v("stance_fti", stance_fti, {.unit = "deg", .lo = -30.0, .hi = 60.0,
                                  .doc = "constant FTi offset of every leg (+ = extended)"});
+    v("an_foot_filter", an_foot_filter,
+      {.lo = 0.0, .hi = 1.0, .lo_open = true,
+       .doc = "manoonpong2013: low-pass weight of the new contact"});
+    v("an_ctr_gain", an_ctr_gain,
+      {.unit = "deg", .lo = 0.0, .hi = 100.0,
+       .doc = "manoonpong2013: CTr offset per unit accumulated |e|"});
+    v("an_fti_gain", an_fti_gain,
+      {.unit = "deg", .lo = 0.0, .hi = 100.0,
+       .doc = "manoonpong2013: FTi offset per unit accumulated |e|"});
+    v("an_hind_factor", an_hind_factor,
+      {.lo = 0.0, .hi = 2.0, .doc = "manoonpong2013: factor on the hind legs' offsets"});
+    v("an_elevate_threshold", an_elevate_threshold,
+      {.lo = 0.0, .hi = 1000.0,
+       .doc = "manoonpong2013: accumulated |e| of early contact that lifts the leg"});
+    v("an_elevator_ctr_cmd", an_elevator_ctr_cmd,
+      {.lo = -1.0, .hi = 1.0, .doc = "manoonpong2013: CTr command of the elevator (1 = fully up)"});
+    v("an_elevator_fti_cmd", an_elevator_fti_cmd,
+      {.lo = -1.0, .hi = 1.0, .doc = "manoonpong2013: FTi command of the elevator"});
   }
 };
 
@@ -179,6 +234,7 @@ struct LegReflexState {
   double search_peak_prev = 0;  // max of S over the previous stance
   double elevate_prev = 0;      // E at the end of the previous swing (own addition)
   bool elevating = false;       // elevation acted in the current/last swing (own addition)
+  double foot_signal = -1;      // f, the low-passed foot signal (manoonpong2013; -1 = contact)
 };
 
 struct ReflexState {
@@ -192,13 +248,16 @@ struct ReflexState {
 // one tick: updates the accumulators of every leg from predictions `rf`, contacts `fc` and the
 // efference copies `ctr_premotor` of the tick they belong to; writes the adaptation for the next
 // network step.
+// `rule` must not be kAuto.
 void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbParams& climb,
-                  BackboneMode mode, const std::array<double, kNumLegs>& rf,
+                  BackboneMode mode, ReflexRule rule, const std::array<double, kNumLegs>& rf,
                   const std::array<double, kNumLegs>& fc,
                   const std::array<double, kNumLegs>& ctr_premotor,
                   const std::array<double, 2>& front_range, ReflexState& state,
                   neural::LegAdaptation& out);
 
 BackboneMode ParseBackboneMode(std::string_view name);
+// throws UserError for a name not in kReflexRuleNames.
+ReflexRule ParseReflexRule(std::string_view name);
 
 }  // namespace sarnwalk::control

@@ -22,6 +22,11 @@ const JointMap& TcMap(Leg leg) {
 void MapToMotors(const Premotor& premotor, const LegAdaptation& adaptation, MotorCommand& out) {
   for (int i = 0; i < kNumLegs; ++i) {
     const Leg leg = static_cast<Leg>(i);
+    if (adaptation.elevator[i]) {  // TC frozen, CTr and FTi set
+      out[CtrMotor(leg)] = std::clamp(adaptation.elevator_ctr_cmd, -1.0, 1.0);
+      out[FtiMotor(leg)] = std::clamp(adaptation.elevator_fti_cmd, -1.0, 1.0);
+      continue;
+    }
     out[TcMotor(leg)] = MapJoint(TcMap(leg), premotor.tc[i], 0.0, adaptation.tc_offset_deg[i]);
     // CTr: the offset lowers the range (45 - off ... 75 - off).
     out[CtrMotor(leg)] = MapJoint(kCtrMap, premotor.ctr[i], -adaptation.ctr_offset_deg[i]);

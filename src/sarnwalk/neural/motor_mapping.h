@@ -53,6 +53,12 @@ struct LegAdaptation {
   std::array<double, kNumLegs> ctr_offset_deg{};  // deg; + pushes the leg down (searching)
   std::array<double, kNumLegs> fti_offset_deg{};  // deg; + extends the tibia (searching)
   double backbone = kBackboneNormal;              // normalized BJ command
+  // the elevator reflex of Manoonpong et al. 2013 (reference controller.md 5.3), instead of
+  // offsets: a leg with elevator[i] set gets CTr command elevator_ctr_cmd and FTi command
+  // elevator_fti_cmd, and its TC motor keeps its previous command (frozen)
+  std::array<bool, kNumLegs> elevator{};
+  double elevator_ctr_cmd = 1.0;  // normalized (1 = 75 deg, the leg fully up)
+  double elevator_fti_cmd = 0.8;  // normalized (-31 deg, the tibia extended)
 };
 
 // the command of one joint for premotor value m with the walking range shifted by offset_deg
@@ -62,7 +68,8 @@ double MapJoint(const JointMap& map, double m, double offset_deg, double upper_o
 // the TC map of a leg (front, middle or hind).
 const JointMap& TcMap(Leg leg);
 
-// all 19 commands, each clipped to [-1, 1].
+// all 19 commands, each clipped to [-1, 1]. `out` holds the previous tick's commands (a frozen TC
+// keeps its value).
 void MapToMotors(const Premotor& premotor, const LegAdaptation& adaptation, MotorCommand& out);
 
 }  // namespace sarnwalk::neural

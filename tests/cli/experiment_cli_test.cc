@@ -20,6 +20,25 @@ TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// --set changes a trial parameter of every trial; the keys that define the conditions are refused,
+// and a bad key or value fails before anything is written.
+TEST(ExperimentCli, SetOverridesTrialParametersButNotTheConditions) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_experiment_set_never";
+  std::filesystem::remove_all(dir);
+  auto r = RunCli("experiment elastic-terrain --out " + dir.string() + " --set seed=3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'seed' cannot be set in an experiment"), std::string::npos) << r.err;
+  r = RunCli("experiment behaviours --out " + dir.string() + " --set forward_model=none");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'forward_model' cannot be set"), std::string::npos) << r.err;
+  r = RunCli("experiment elastic-terrain --out " + dir.string() + " --set reflex.rule=pid");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("reflex.rule must be one of: auto, dead-band, manoonpong2013, got pid"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_train_cli_never";
   std::filesystem::remove_all(dir);

@@ -120,6 +120,15 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
       ->capture_default_str();
   sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
   sub->add_flag("!--no-plot", args->plot, "do not write plot.png");
+  // trial parameters of every trial, on top of each course's defaults (no --show-config: a full
+  // dump of one course's parameters would override the others' defaults when loaded back)
+  sub->add_option("--config", args->params.config_file,
+                  "TOML file of trial parameters for every trial (keys as in `run COURSE "
+                  "--show-config`), applied after each course's defaults");
+  sub->add_option("--set", args->params.sets,
+                  "override one trial parameter of every trial: section.key=value (repeatable), "
+                  "e.g. reflex.rule=manoonpong2013")
+      ->take_all();
   sub->callback([args, &ctx] { RunExperimentCmd(*args, ctx); });
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/io/config.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -12,8 +13,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
-                          double duration, const ModelProvider& models) {
-  TrialParams p = TrialDefaultsFor(course);
+                          double duration, const ExperimentParams& e, const ModelProvider& models) {
+  TrialParams p = ExperimentTrialDefaults(course, e);
   p.controller = "adaptive";
   p.forward_model = forward_model;
   p.seed = static_cast<std::uint64_t>(seed);
@@ -45,7 +46,7 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
         t.id = std::string(run.label) + "_" + fm + "_" + std::to_string(seed);
         t.labels = {{"course", run.label}, {"forward_model", fm}};
         t.params = AdaptiveTrial(run.course, fm, seed, e.duration > 0 ? e.duration : run.duration,
-                                 models);
+                                 e, models);
         t.params.course_params = run.params;
         out.push_back(std::move(t));
       }
@@ -62,7 +63,7 @@ std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvid
         SweepTrial t;
         t.id = std::string("rough_") + fm + "_e" + elasticity + "_" + std::to_string(seed);
         t.labels = {{"forward_model", fm}, {"elasticity", elasticity}};
-        t.params = AdaptiveTrial("rough", fm, seed, e.duration > 0 ? e.duration : 300, models);
+        t.params = AdaptiveTrial("rough", fm, seed, e.duration > 0 ? e.duration : 300, e, models);
         t.params.gait = "tetrapod";
         t.params.course_params = {"max_height=0.08", std::string("elasticity=") + elasticity};
         out.push_back(std::move(t));
@@ -77,6 +78,29 @@ double Json(const nlohmann::json& j, const char* key) {
 }
 
 }  // namespace
+
+TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentParams& params) {
+  const TrialParams defaults = TrialDefaultsFor(course);
+  TrialParams p = defaults;
+  io::Configure(p, params.config_file, params.sets);
+  const std::pair<std::string_view, bool> owned[] = {
+      {"course", p.course != defaults.course},
+      {"controller", p.controller != defaults.controller},
+      {"forward_model", p.forward_model != defaults.forward_model},
+      {"seed", p.seed != defaults.seed},
+      {"duration", p.duration != defaults.duration},
+      {"gait", p.gait != defaults.gait},
+      {"stop_at_goal", p.stop_at_goal != defaults.stop_at_goal}};
+  static_assert(std::size(owned) == kExperimentOwnedKeys.size());
+  for (const auto& [key, changed] : owned) {
+    if (changed) {
+      throw UserError("'" + std::string(key) +
+                      "' cannot be set in an experiment: the experiment sets it per condition and "
+                      "trial (--trials for the seeds, --duration for the time)");
+    }
+  }
+  return p;
+}
 
 const std::vector<ExperimentEntry>& ExperimentRegistry() {
   static const std::vector<ExperimentEntry> kExperiments = {

@@ -252,6 +252,29 @@ TEST(Reflexes, ElevationMemoryLiftsTheNextSwing) {
 
 // own addition: in climb mode a middle or hind leg pushes down (+ elevate_stance_ctr) in the stance
 // after an elevated swing; a front leg does not, and no other mode does it.
+TEST(Reflexes, SwingReachAfterAnElevatedSwingInClimbMode) {
+  for (BackboneMode mode : {BackboneMode::kClimb, BackboneMode::kNone}) {
+    Harness h;
+    h.mode = mode;
+    h.reflex.elevate_tc_middle = 0.5;
+    ASSERT_GT(h.reflex.elevate_tc, 0.0);  // on by default
+    const Legs swing = All(0.5), stance = All(-1.0);
+    Legs fc = All(0.0);
+    fc[kR0] = fc[kL1] = fc[kR2] = 1.0;  // these feet hit something in swing: E = 0.5 per tick
+    for (int t = 0; t < 2; ++t) h.Tick(All(0.0), fc, swing);
+    for (const auto& o : h.out.tc_offset_deg) EXPECT_EQ(o, 0.0);  // E = 1 is not above theta_e
+    h.Tick(All(0.0), fc, swing);
+    const double reach = mode == BackboneMode::kClimb ? h.reflex.elevate_tc : 0.0;
+    EXPECT_EQ(h.out.tc_offset_deg[kR0], reach);
+    EXPECT_EQ(h.out.tc_offset_deg[kL1], 0.5 * reach);  // a middle leg: x elevate_tc_middle
+    EXPECT_EQ(h.out.tc_offset_deg[kR2], reach);
+    EXPECT_EQ(h.out.tc_offset_deg[kL0], 0.0);  // its swing met nothing
+    h.Tick(All(1.0), All(1.0), stance);  // and in the stance after it
+    EXPECT_EQ(h.out.tc_offset_deg[kR0], reach);
+    EXPECT_EQ(h.out.tc_offset_deg[kL0], 0.0);
+  }
+}
+
 TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
   for (BackboneMode mode : {BackboneMode::kClimb, BackboneMode::kNone}) {
     Harness h;

@@ -131,6 +131,11 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
     } else if (an) {
       s.elevating = false;
     }
+    // own addition (climb mode only): the elevated swing and the stance after it reach further
+    if (mode == BackboneMode::kClimb && s.elevating) {
+      const double k = LegPosition(static_cast<Leg>(i)) == 1 ? reflex.elevate_tc_middle : 1.0;
+      out.tc_offset_deg[i] = k * reflex.elevate_tc;
+    }
   }
   out.elevator_ctr_cmd = reflex.an_elevator_ctr_cmd;
   out.elevator_fti_cmd = reflex.an_elevator_fti_cmd;

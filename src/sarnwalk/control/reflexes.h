@@ -39,6 +39,22 @@
 //                        reach the goal (0 of 9 without; 20 deg: 7, 30 deg: 8, 15 deg: 6). Only in
 //                        climb mode: on rough ground (backbone none, seed 1, 150 s) it cut the
 //                        distance from 1.52 m to 0.61 m.
+//   swing reach (own addition, backbone mode climb only): while a leg elevates and in the stance
+//                        after that swing, its TC range reaches elevate_tc deg further forward
+//                        (the forward limit only, like the gap crossing's front-leg reach; middle
+//                        legs x elevate_tc_middle), so a foot that hit the face is put down well on
+//                        top instead of on the edge, and the next stance is a longer pull. Without
+//                        it the front feet landed on the very edge of a 0.15 m step and slipped off
+//                        when the backbone relaxed. Measured (`sarnwalk run obstacle|stairs
+//                        --controller adaptive --duration 300|400 --seed 1..10`, SARN models):
+//                          elevate_tc            0      25    35    40    50    40, middle x 0.5
+//                          obstacle 0.15 m       0/10   0/10  6/10  10/10 10/10 10/10
+//                          obstacle 0.10 m       8/10   6/10  -     6/10  6/10  9/10
+//                          stairs                7/10   -     -     9/10  -     6/10
+//                        control condition 0/10 at 0.15 and 0.10 m with 40. Reach for the front
+//                        legs only, or front and middle, or front and hind: 0.15 m 0 of 5-10. At
+//                        0.10 m the failures lie with the rear body on the edge and the middle
+//                        legs reaching into the air in front of the face.
 //
 // Gap crossing (backbone, paper Fig. 7; reference 6.2): G = mean S_prev of the two front legs.
 //   while G > theta_gap a counter k counts ticks; the backbone tilts up by k_bj G (normalized), and
@@ -103,6 +119,9 @@ struct ReflexParams {
   bool elevate_memory = true;    // own addition: E_prev > theta_e lifts the whole next swing
   double elevate_stance_ctr = 25.0;  // own addition: deg CTr push (+ = down) of middle/hind legs in
                                     // the stance after an elevated swing
+  double elevate_tc = 40.0;      // own addition (climb mode): deg added to the forward limit of
+                                 // the TC range of a leg while it elevates and in the stance after
+  double elevate_tc_middle = 1.0;  // factor on elevate_tc for the middle legs
   // backbone mode: none, gap, climb; not a configuration key of its own: a trial sets it from its
   // `backbone` parameter (auto = the course's default, experiment/trial.h)
   std::string backbone = "none";
@@ -153,6 +172,11 @@ struct ReflexParams {
     v("elevate_stance_ctr", elevate_stance_ctr, {.unit = "deg", .lo = 0.0, .hi = 45.0,
                                  .doc = "own addition: CTr push (+ = down) of the middle and hind legs "
                                  "in the stance after an elevated swing (backbone climb only)"});
+    v("elevate_tc", elevate_tc, {.unit = "deg", .lo = 0.0, .hi = 90.0,
+                                 .doc = "own addition: TC forward reach of a leg in an elevated "
+                                        "swing and the stance after it (backbone climb only)"});
+    v("elevate_tc_middle", elevate_tc_middle,
+      {.lo = 0.0, .hi = 2.0, .doc = "factor on elevate_tc for the middle legs"});
     v("stance_ctr", stance_ctr, {.unit = "deg", .lo = -30.0, .hi = 45.0,
                                  .doc = "constant CTr offset of every leg (+ = down, lift_body_up)"});
     v("preroll_ticks", preroll_ticks, {.unit = "ticks", .lo = 0, .hi = 100000,

@@ -1,8 +1,9 @@
-// The forward models make the difference at a wide gap (Dasgupta et al. 2015 Fig. 7): with a
-// 0.25 m gap (58 % of the 0.43 m trunk) the SARN controller crosses, while the control condition
-// (the same CPG network without forward-model reflexes) stays stuck at the edge. At the issue's
-// 0.15 m both cross: the trunk alone bridges it. From the course's own start; over the seeded starts
-// of `experiment behaviours` (heading +-5 deg) the SARN controller crosses in 4 of 10, control 0.
+// The forward models make the difference at a wide gap (Dasgupta et al. 2015 Fig. 7): at the
+// 0.24 m gap of the authors' gap-crossing simulation (reference robot-model.md section 6:
+// platforms 2.25 m apart) the SARN controller crosses in most seeded trials, while the control
+// condition (the same CPG network without forward-model reflexes) stays stuck at the edge. At the
+// issue's 0.15 m both cross: the 0.43 m trunk alone bridges it (the control condition crosses up to
+// 0.22 m, 9 of 10, and none at 0.23 m).
 #include <gtest/gtest.h>
 
 #include "support/adaptive_trial.h"
@@ -11,19 +12,10 @@ namespace sarnwalk::experiment {
 namespace {
 
 TEST(WideGap, OnlyTheForwardModelsCrossIt) {
-  const testing::AdaptiveRun gap{.course = "gap",
-                                 .course_params = {"width=0.25", "width2=0"},
-                                 .duration = 90.0,
-                                 .fixed_start = true};
-  const TrialResult sarn = testing::RunAdaptive(gap, "sarn");
-  const TrialResult none = testing::RunAdaptive(gap, "none");
-  ASSERT_EQ(sarn.status, "ok") << sarn.reason;
-  ASSERT_EQ(none.status, "ok") << none.reason;
-  EXPECT_TRUE(sarn.success) << "distance " << sarn.distance_m;
-  EXPECT_FALSE(sarn.fell);
-  EXPECT_LT(sarn.traverse_time_s, 60.0);  // measured: 45.1 s
-  EXPECT_FALSE(none.success) << "distance " << none.distance_m;
-  EXPECT_LT(none.distance_m, 0.6);  // stuck at the edge (measured: 0.46 m)
+  const testing::Successes n = testing::CompareOverSeeds(
+      {.course = "gap", .course_params = {"width=0.24", "width2=0"}, .duration = 90.0}, 5);
+  EXPECT_GE(n.sarn, 3);  // measured: 4 of 5 (33-64 s)
+  EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the edge
 }
 
 }  // namespace

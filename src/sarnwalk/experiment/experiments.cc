@@ -32,7 +32,7 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
     double duration;     // s, default
   };
   const CourseRun runs[] = {{"gap", "gap", {}, 120},
-                            {"gap-0.25", "gap", {"width=0.25", "width2=0"}, 120},
+                            {"gap-0.24", "gap", {"width=0.24", "width2=0"}, 120},
                             {"rough", "rough", {}, 300},
                             {"obstacle", "obstacle", {}, 300},
                             {"obstacle-0.10", "obstacle", {"height=0.10"}, 300},

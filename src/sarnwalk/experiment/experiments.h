@@ -1,8 +1,9 @@
 #pragma once
 // The paper's experiments as named sweeps (STYLE.md item 11: one list, looked up by name):
 //
-//   behaviours       every default course (gap, rough, obstacle, stairs, flat) and a 0.25 m gap
-//                    ("gap-0.25", where the trunk alone no longer bridges it), N trials each
+//   behaviours       every default course (gap, rough, obstacle, stairs, flat), the 0.24 m gap
+//                    of the authors' gap simulation ("gap-0.24", where the trunk alone no longer
+//                    bridges it) and a 0.10 m obstacle ("obstacle-0.10"), N trials each
 //                    (seeds 1..N), with the SARN forward models and with none (the control
 //                    condition: the same CPG network, no forward-model reflexes); issue 5.
 //   elastic-terrain  uneven terrain with 0.08 m blocks at elasticity 1, 5 and 10, tetrapod gait,

@@ -91,7 +91,6 @@ TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentPar
       {"duration", p.duration != defaults.duration},
       {"gait", p.gait != defaults.gait},
       {"stop_at_goal", p.stop_at_goal != defaults.stop_at_goal}};
-  static_assert(std::size(owned) == kExperimentOwnedKeys.size());
   for (const auto& [key, changed] : owned) {
     if (changed) {
       throw UserError("'" + std::string(key) +

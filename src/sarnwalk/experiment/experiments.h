@@ -12,7 +12,6 @@
 //
 // Each trial stops at its goal line (stop_at_goal). Conditions are summarized as trials,
 // successes and the mean and standard deviation of the success time over successful trials.
-#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -30,7 +29,7 @@ struct ExperimentParams {
   double duration = 0.0;  // s per trial; 0 = the experiment's default
   // trial-parameter overrides for every trial (not fields of the list below): a TOML file and
   // "section.key=value" assignments, applied after the course's defaults (trial.h). The keys the
-  // experiment sets itself (kExperimentOwnedKeys) are refused.
+  // experiment sets itself are refused (ExperimentTrialDefaults).
   std::filesystem::path config_file;
   std::vector<std::string> sets;
 
@@ -43,13 +42,10 @@ struct ExperimentParams {
   }
 };
 
-// the trial parameters that define an experiment's conditions; --set of one of them is an error.
-inline constexpr std::array<std::string_view, 7> kExperimentOwnedKeys = {
-    "course", "controller", "forward_model", "seed", "duration", "gait", "stop_at_goal"};
-
 // the trial parameters every trial of an experiment starts from on `course`: the course's
 // defaults with params.config_file and params.sets applied. Throws UserError for a bad key or
-// value, or one of kExperimentOwnedKeys.
+// value, or for a change of a key that defines the experiment's conditions (course, controller,
+// forward_model, seed, duration, gait, stop_at_goal).
 TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentParams& params);
 
 struct ConditionSummary {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/forward_model/adaptive_neuron.h"
 
 namespace sarnwalk::control {
 
@@ -38,7 +39,7 @@ void StepLeg(const ReflexParams& p, ReflexRule rule, double rf, double fc, doubl
   s.swing = swing;
   s.delta = rf - fc;
   if (rule == ReflexRule::kManoonpong2013) {
-    s.foot_signal = p.an_foot_filter * (1.0 - 2.0 * fc) + (1.0 - p.an_foot_filter) * s.foot_signal;
+    s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
     const double e = 2.0 * rf - (1.0 - s.foot_signal);  // f - o_f
     if (!swing) {
       s.search += std::fabs(e);

@@ -67,7 +67,8 @@
 //   manoonpong2013 (for the adaptive-neuron models: the rule of the controller they come from,
 //   Manoonpong et al. 2013, reference controller.md 5.2-5.3, P-EACH `switchon_less_reflexes`),
 //   in the original's units e = f - o_f in [-2, 2], f the low-passed foot signal:
-//     f(t) = a (1 - 2 FC(t)) + (1 - a) f(t-1),  a = an_foot_filter = 0.2
+//     f(t) = a (1 - 2 FC(t)) + (1 - a) f(t-1),  a = an_foot_filter = 0.2 (the model's own
+//     preprocessing, forward_model::LowPassFootSignal)
 //     e(t) = 2 (RF(t) - (1 - f(t)) / 2)          (= f - o_f with RF = (1 - o_f) / 2)
 //     S(t) = S(t-1) + |e(t)| in stance, reset at the start of swing (no dead band, no threshold)
 //     CTr offset = an_ctr_gain S = 115/230 deg per unit, FTi offset = an_fti_gain S = 110/230,

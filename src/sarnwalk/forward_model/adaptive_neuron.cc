@@ -36,7 +36,7 @@ double AdaptiveNeuronModel::Predict(double efference) { return Forward(efference
 
 double AdaptiveNeuronModel::Train(double efference, double actual_contact) {
   const double prediction = Forward(efference);
-  f_ = params_.foot_filter * (1.0 - 2.0 * actual_contact) + (1.0 - params_.foot_filter) * f_;
+  f_ = LowPassFootSignal(f_, actual_contact, params_.foot_filter);
   Weights& w = slots_[slot_];
   if (!w.converged) {
     const double o_f = 1.0 - 2.0 * prediction;

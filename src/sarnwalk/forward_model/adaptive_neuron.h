@@ -18,6 +18,13 @@
 
 namespace sarnwalk::forward_model {
 
+// the original foot-signal preprocessing (reference controller.md 5): contact FC in [0, 1] to
+// f in [-1, 1] (-1 = contact), low-passed with weight `a` on the new sample:
+// f(t) = a (1 - 2 FC(t)) + (1 - a) f(t-1).
+inline double LowPassFootSignal(double f_prev, double contact, double a) {
+  return a * (1.0 - 2.0 * contact) + (1.0 - a) * f_prev;
+}
+
 struct AdaptiveNeuronParams {
   double learning_rate = 0.01;    // eta
   double output_gain = 50.0;      // gain of the output post-processing tanh

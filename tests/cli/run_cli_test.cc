@@ -25,9 +25,9 @@ TEST(CoursesCli, ListsEveryCourseWithParametersUnitsDefaultsAndRanges) {
   const auto list = nlohmann::json::parse(j.out);
   ASSERT_EQ(list.size(), 5u);
   EXPECT_EQ(list[1]["name"], "gap");
-  EXPECT_EQ(list[1]["params"][2]["name"], "width");
-  EXPECT_EQ(list[1]["params"][2]["unit"], "m");
-  EXPECT_DOUBLE_EQ(list[1]["params"][2]["default"].get<double>(), 0.15);
+  EXPECT_EQ(list[1]["params"][3]["name"], "width");
+  EXPECT_EQ(list[1]["params"][3]["unit"], "m");
+  EXPECT_DOUBLE_EQ(list[1]["params"][3]["default"].get<double>(), 0.15);
 }
 
 TEST(RunCli, PrintsTheJsonSummary) {
@@ -68,7 +68,8 @@ TEST(RunCli, BadInputListsTheValidNamesOrRangeAndExitsTwo) {
       << r.err;
   r = RunCli("run gap --param wdth=0.2");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown parameter 'wdth'; valid: elasticity, friction, width, width2"),
+  EXPECT_NE(
+      r.err.find("unknown parameter 'wdth'; valid: elasticity, friction, layer, width, width2"),
             std::string::npos)
       << r.err;
   r = RunCli("run gap --param width=0.9");

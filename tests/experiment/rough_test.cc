@@ -5,6 +5,8 @@
 // behaviours`, seeds 1-10): SARN 9 of 10, mean 90 s; control 6 of 10, mean 104 s.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "support/adaptive_trial.h"
 
 namespace sarnwalk::experiment {
@@ -15,6 +17,25 @@ TEST(RoughTerrain, TheForwardModelsGetAcrossMoreOften) {
   EXPECT_GE(n.sarn, 3);  // measured: 3 of 4 (seeds 1, 3, 4)
   EXPECT_LE(n.none, 2);  // measured: 2 of 4 (seeds 3, 4)
   EXPECT_GT(n.sarn, n.none);
+}
+
+// the rigid base under elastic ground (sim/elasticity.h): on the e = 10 heightfield the legs used
+// to sink as deep as the steps and be thrown by the heightfield's prism sides; seed 1 (SARN) flew
+// 0.6 m at 17.5 s and fell at 18.3 s without the base. With it the robot stays on its feet.
+TEST(RoughTerrain, TheRigidBaseUnderElasticGroundKeepsTheRobotOnItsFeet) {
+  const testing::AdaptiveRun based{.course = "rough", .course_params = {"elasticity=10"},
+                                   .duration = 30.0};
+  testing::AdaptiveRun layer_only = based;
+  layer_only.course_params.push_back("layer=0");
+  const TrialResult with = testing::RunAdaptive(based, "sarn", 1);
+  const TrialResult without = testing::RunAdaptive(layer_only, "sarn", 1);
+  std::printf("e = 10, seed 1, 30 s: with base fell %d, max foot sink %.1f mm; without base fell %d"
+              " (at %.1f s), max foot sink %.1f mm\n",
+              with.fell, 1e3 * with.max_foot_sink_m, without.fell, without.fall_time_s,
+              1e3 * without.max_foot_sink_m);
+  EXPECT_EQ(with.status, "ok") << with.reason;
+  EXPECT_FALSE(with.fell) << with.reason;
+  EXPECT_LT(with.max_foot_sink_m, without.max_foot_sink_m);
 }
 
 }  // namespace

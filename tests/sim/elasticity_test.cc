@@ -22,10 +22,13 @@ struct DropResult {
   double rebound = 0;           // m, highest box bottom above the floor after the first impact
 };
 
-// drops a 0.2 x 0.2 x 0.1 m, 5 kg box from 0.10 m onto the flat course at elasticity e, with the
-// trial time step (0.0372 s / 8), for 6 s.
-DropResult DropBox(double e) {
-  CourseWorld w = MakeCourse("flat", {"elasticity=" + std::to_string(e)})->Build(1);
+// drops a 0.2 x 0.2 x 0.1 m, 5 kg box from 0.10 m onto the flat course at elasticity e with an
+// elastic layer `layer` m thick (0 = no rigid base), with the trial time step (0.0372 s / 8), for 6
+// s.
+DropResult DropBox(double e, double layer = 0.0) {
+  CourseWorld w =
+      MakeCourse("flat", {"elasticity=" + std::to_string(e), "layer=" + std::to_string(layer)})
+          ->Build(1);
   w.worldbody_xml +=
       "    <body name=\"box\" pos=\"0 0 0.15\"><freejoint/>"
       "<geom type=\"box\" size=\"0.1 0.1 0.05\" mass=\"5\" contype=\"1\" "
@@ -74,6 +77,7 @@ TEST(Elasticity, MappingIsMonotoneAndDocumented) {
   EXPECT_DOUBLE_EQ(hard.solref[1], hard.damp_ratio);
 }
 
+// the elastic layer alone (no rigid base)
 TEST(Elasticity, SinkAndReboundGrowWithElasticity) {
   const DropResult e1 = DropBox(1), e5 = DropBox(5), e10 = DropBox(10);
   std::printf("elasticity  max_pen_mm  rest_pen_mm  rebound_mm\n");
@@ -90,6 +94,45 @@ TEST(Elasticity, SinkAndReboundGrowWithElasticity) {
   EXPECT_GT(e10.rebound, 2 * e5.rebound);
   EXPECT_GT(e10.rebound, 0.008);  // highly elastic: > 8 mm of a 100 mm drop
   EXPECT_GT(e10.max_penetration, 3 * e1.max_penetration);
+}
+
+// the rigid base under the elastic layer (elasticity.h): the e = 10 box, which sinks 29 mm into the
+// layer alone, stops at the 20 mm layer (a few mm into the hard base); the e = 5 box (18 mm) does
+// not reach a 30 mm layer and drops as without a base.
+TEST(Elasticity, TheRigidBaseStopsTheSinkAtTheLayer) {
+  const DropResult free10 = DropBox(10), based10 = DropBox(10, 0.02);
+  EXPECT_GT(free10.max_penetration, 0.025);
+  EXPECT_GT(based10.max_penetration, 0.018);
+  EXPECT_LT(based10.max_penetration, 0.02 + 0.004);
+  EXPECT_LT(based10.rebound, free10.rebound);
+  const DropResult free5 = DropBox(5), based5 = DropBox(5, 0.03);
+  EXPECT_DOUBLE_EQ(based5.max_penetration, free5.max_penetration);
+  EXPECT_DOUBLE_EQ(based5.rebound, free5.rebound);
+}
+
+// the base is a hard, invisible copy of every terrain geom, `layer` lower, only on elastic ground.
+TEST(Elasticity, EveryTerrainGeomGetsABaseOnlyOnElasticGround) {
+  const auto count = [](const std::string& xml, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = xml.find(what); at != std::string::npos; at = xml.find(what, at + 1)) ++n;
+    return n;
+  };
+  for (const char* course : {"flat", "gap", "rough", "obstacle", "stairs"}) {
+    const std::string hard = MakeCourse(course, {})->Build(1).worldbody_xml;
+    const std::string soft = MakeCourse(course, {"elasticity=10"})->Build(1).worldbody_xml;
+    const std::string none =
+        MakeCourse(course, {"elasticity=10", "layer=0"})->Build(1).worldbody_xml;
+    EXPECT_EQ(count(hard, "_base\""), 0u) << course;
+    EXPECT_EQ(count(none, "_base\""), 0u) << course;
+    EXPECT_EQ(count(soft, "_base\""), count(soft, "<geom ") / 2) << course;
+    EXPECT_EQ(count(soft, "rgba=\"0 0 0 0\""), count(soft, "_base\"")) << course;
+  }
+  const std::string floor =
+      MakeCourse("flat", {"elasticity=5", "layer=0.03"})->Build(1).worldbody_xml;
+  EXPECT_NE(
+      floor.find("name=\"course_floor_base\" type=\"plane\" size=\"0 0 0.05\" pos=\"0 0 -0.03\""),
+      std::string::npos)
+      << floor;
 }
 
 }  // namespace

@@ -26,6 +26,8 @@ namespace sarnwalk::sim {
 struct GroundParams {
   double elasticity = 1.0;  // 1 = hard, 5 = moderately, 10 = highly elastic (elasticity.h)
   double friction = 1.0;    // sliding friction coefficient of the terrain
+  double layer =
+      kElasticLayer;  // m, thickness of the elastic layer over a rigid base (elasticity.h)
 
   template <class V>
   void Visit(V& v) {
@@ -36,6 +38,11 @@ struct GroundParams {
        .doc = "ground elasticity: 1 hard, 5 moderately, 10 highly elastic (softer, springier)"});
     v("friction", friction,
       {.unit = "", .lo = 0.05, .hi = 5.0, .doc = "sliding friction of the terrain"});
+    v("layer", layer,
+      {.unit = "m",
+       .lo = 0.0,
+       .hi = 1.0,
+       .doc = "elastic ground: thickness of the elastic layer over a rigid base (0 = no base)"});
   }
 };
 

@@ -28,4 +28,10 @@ std::string GroundGeomAttributes(double elasticity, double friction) {
   return buf;
 }
 
+bool HasRigidBase(double elasticity, double layer) { return elasticity > 1.0 && layer > 0.0; }
+
+std::string RigidBaseAttributes(double friction) {
+  return " rgba=\"0 0 0 0\"" + GroundGeomAttributes(1.0, friction);
+}
+
 }  // namespace sarnwalk::sim

@@ -14,22 +14,41 @@ std::string TerrainAssets() {
 }
 
 std::string FloorPlane(const GroundParams& ground) {
-  return "    <geom name=\"course_floor\" type=\"plane\" size=\"0 0 0.05\" "
-         "material=\"course_floor\"" +
-         GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+  std::string xml =
+      "    <geom name=\"course_floor\" type=\"plane\" size=\"0 0 0.05\" "
+      "material=\"course_floor\"" +
+      GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+  if (HasRigidBase(ground.elasticity, ground.layer)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "    <geom name=\"course_floor_base\" type=\"plane\" size=\"0 0 0.05\""
+                  " pos=\"0 0 %.9g\"",
+                  -ground.layer);
+    xml += buf + RigidBaseAttributes(ground.friction) + "/>\n";
+  }
+  return xml;
 }
 
 std::string TerrainBox(const std::string& name, double x0, double x1, double y0, double y1,
                        double bottom, double top, const GroundParams& ground,
                        const char* material) {
   assert(x1 > x0 && y1 > y0 && top > bottom);
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "    <geom name=\"%s\" type=\"box\" pos=\"%.9g %.9g %.9g\" size=\"%.9g %.9g %.9g\""
-                " material=\"%s\"",
-                name.c_str(), 0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (bottom + top),
-                0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * (top - bottom), material);
-  return buf + GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+  const auto box = [&](const std::string& geom, double dz, const char* attributes) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "    <geom name=\"%s\" type=\"box\" pos=\"%.9g %.9g %.9g\""
+                  " size=\"%.9g %.9g %.9g\"%s",
+                  geom.c_str(), 0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (bottom + top) + dz,
+                  0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * (top - bottom), attributes);
+    return std::string(buf);
+  };
+  const std::string look = " material=\"" + std::string(material) + "\"";
+  std::string xml = box(name, 0.0, look.c_str()) +
+                    GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+  if (HasRigidBase(ground.elasticity, ground.layer)) {
+    xml += box(name + "_base", -ground.layer, "") + RigidBaseAttributes(ground.friction) + "/>\n";
+  }
+  return xml;
 }
 
 std::string TerrainHeightfieldAsset(const std::string& name, int nrow, int ncol, double half_x,
@@ -44,12 +63,19 @@ std::string TerrainHeightfieldAsset(const std::string& name, int nrow, int ncol,
 
 std::string TerrainHeightfield(const std::string& name, const std::string& hfield, double x,
                                double y, const GroundParams& ground, const char* material) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "    <geom name=\"%s\" type=\"hfield\" hfield=\"%s\" pos=\"%.9g %.9g 0\""
-                " material=\"%s\"",
-                name.c_str(), hfield.c_str(), x, y, material);
-  return buf + GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+  const auto geom = [&](const std::string& geom_name, double z) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "    <geom name=\"%s\" type=\"hfield\" hfield=\"%s\" pos=\"%.9g %.9g %.9g\"",
+                  geom_name.c_str(), hfield.c_str(), x, y, z);
+    return std::string(buf);
+  };
+  std::string xml = geom(name, 0.0) + " material=\"" + material + "\"" +
+                    GroundGeomAttributes(ground.elasticity, ground.friction) + "/>\n";
+  if (HasRigidBase(ground.elasticity, ground.layer)) {
+    xml += geom(name + "_base", -ground.layer) + RigidBaseAttributes(ground.friction) + "/>\n";
+  }
+  return xml;
 }
 
 }  // namespace sarnwalk::sim

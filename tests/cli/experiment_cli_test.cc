@@ -33,7 +33,8 @@ TEST(ExperimentCli, SetOverridesTrialParametersButNotTheConditions) {
   EXPECT_NE(r.err.find("'forward_model' cannot be set"), std::string::npos) << r.err;
   r = RunCli("experiment elastic-terrain --out " + dir.string() + " --set reflex.rule=pid");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("reflex.rule must be one of: auto, dead-band, manoonpong2013, got pid"),
+  EXPECT_NE(r.err.find("reflex.rule must be one of: auto, dead-band, manoonpong2013, "
+                       "dasgupta2015, got pid"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir));

@@ -165,12 +165,109 @@ TEST(Reflexes, ParsesTheRuleNamesAndRejectsOthers) {
   EXPECT_EQ(ParseReflexRule("auto"), ReflexRule::kAuto);
   EXPECT_EQ(ParseReflexRule("dead-band"), ReflexRule::kDeadBand);
   EXPECT_EQ(ParseReflexRule("manoonpong2013"), ReflexRule::kManoonpong2013);
+  EXPECT_EQ(ParseReflexRule("dasgupta2015"), ReflexRule::kDasgupta2015);
   try {
     ParseReflexRule("pid");
     FAIL() << "no error for an unknown rule";
   } catch (const UserError& e) {
-    EXPECT_STREQ(e.what(), "unknown reflex rule 'pid'; valid: auto, dead-band, manoonpong2013");
+    EXPECT_STREQ(e.what(),
+                 "unknown reflex rule 'pid'; valid: auto, dead-band, manoonpong2013, dasgupta2015");
   }
+}
+
+// the dasgupta2015 rule (reflexes.h): a foot that expects contact (RF = 1) and feels none from a
+// settled stance (f = p = -1) has f_n = 1 - 2 0.8^n, p_n = -1, e_n = 2 - 2 0.8^n and the low-passed
+// ebar_n = sum_k 0.05 0.95^(n-k) e_k = 2 (1 - 0.95^n) - (0.08 / 0.15) (0.95^n - 0.8^n).
+double Dasgupta2015ErrorOfALostFoot(int n) {
+  return 2.0 * (1.0 - std::pow(0.95, n)) - 0.08 / 0.15 * (std::pow(0.95, n) - std::pow(0.8, n));
+}
+
+TEST(Reflexes, Dasgupta2015SearchingIsAPidOfTheLowPassedErrorAboveItsThreshold) {
+  Harness h;
+  h.rule = ReflexRule::kDasgupta2015;
+  h.reflex.mi = 0.06;  // tetrapod
+  const double kp = 10.0 + std::exp(0.66), kid = 0.5 + std::exp(0.66);
+  Legs rf = All(1.0), fc = All(1.0);
+  fc[kR0] = fc[kL2] = 0.0;
+  double sum = 0;
+  int first_active = 0;
+  for (int n = 1; n <= 30; ++n) {
+    h.Tick(rf, fc, All(-1.0));
+    const double ebar = Dasgupta2015ErrorOfALostFoot(n);
+    ASSERT_NEAR(h.state.legs[kR0].error_lp, ebar, 1e-12) << n;
+    double a = 0;
+    if (ebar > 0.45) {
+      if (first_active == 0) first_active = n;
+      sum += ebar;
+      a = kp * ebar + kid * sum + kid * (ebar - Dasgupta2015ErrorOfALostFoot(n - 1));
+    }
+    ASSERT_NEAR(h.state.legs[kR0].search, a, 1e-9) << n;
+    // the offsets scale with the previous stance's last value, 0 in the first stance
+    ASSERT_EQ(h.out.ctr_offset_deg[kR0], 0.0) << n;
+    ASSERT_EQ(h.state.legs[kR1].search, 0.0);  // feels what it expects: no error at all
+  }
+  EXPECT_EQ(first_active, 9);  // ebar_8 = 0.409, ebar_9 = 0.475
+  const double last = h.state.legs[kR0].search;
+  // a swing keeps that value and resets A and I; the next stance's offsets are
+  // (A_prev / 100) A 115/230 deg (hind legs 115/270), capped like the other rules
+  Legs swing = All(-1.0);
+  swing[kR0] = swing[kL2] = 0.5;
+  h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.state.legs[kR0].search, 0.0);
+  EXPECT_EQ(h.state.legs[kR0].search_prev, last);
+  EXPECT_EQ(h.state.legs[kR0].error_sum, 0.0);
+  h.Tick(rf, fc, All(-1.0));
+  const double a = h.state.legs[kR0].search;
+  EXPECT_GT(a, 0.0);
+  EXPECT_NEAR(h.out.ctr_offset_deg[kR0], std::min(last / 100.0 * a * 115.0 / 230.0, 30.0), 1e-9);
+  EXPECT_NEAR(h.out.fti_offset_deg[kR0], std::min(last / 100.0 * a * 110.0 / 230.0, 40.0), 1e-9);
+  const auto& l2 = h.state.legs[kL2];
+  EXPECT_NEAR(h.out.ctr_offset_deg[kL2],
+              std::min(l2.search_prev / 100.0 * l2.search * 115.0 / 270.0, 30.0 * 230.0 / 270.0),
+              1e-9);
+  // the value is capped at rc_search_max
+  h.reflex.rc_search_max = 5.0;
+  h.Tick(rf, fc, All(-1.0));
+  EXPECT_EQ(h.state.legs[kR0].search, 5.0);
+}
+
+// elevation: in swing E += |ebar| while ebar < 0.35 (signed), else E = 0; E = 0 in stance. A
+// swinging foot that expects no contact (RF = 0, p = 1) from a settled swing (f = 1) touches down:
+// ebar_n = -(the lost foot's ebar_n) by symmetry; E_n = sum_k |ebar_k| passes 0.7 at n = 6 (0.82).
+TEST(Reflexes, Dasgupta2015ElevationAccumulatesTheLowPassedErrorInSwing) {
+  Harness h;
+  h.rule = ReflexRule::kDasgupta2015;
+  Legs swing = All(0.5), rf = All(0.0), fc = All(0.0);
+  for (int n = 1; n <= 300; ++n) h.Tick(rf, fc, swing);  // f and p go to +1 together: no error
+  EXPECT_NEAR(h.state.legs[kL1].foot_signal, 1.0, 1e-12);
+  EXPECT_NEAR(h.state.legs[kL1].error_lp, 0.0, 1e-12);
+  EXPECT_NEAR(h.state.legs[kL1].elevate, 0.0, 1e-12);
+  fc[kL1] = 1.0;
+  double e = h.state.legs[kL1].elevate;
+  for (int n = 1; n <= 12; ++n) {
+    h.Tick(rf, fc, swing);
+    e += Dasgupta2015ErrorOfALostFoot(n);
+    ASSERT_NEAR(h.state.legs[kL1].error_lp, -Dasgupta2015ErrorOfALostFoot(n), 1e-9) << n;
+    ASSERT_NEAR(h.state.legs[kL1].elevate, e, 1e-9) << n;
+    ASSERT_EQ(h.out.elevator[kL1], n >= 6) << n;
+  }
+  EXPECT_TRUE(h.out.elevator[kL1]);  // the original elevator, as manoonpong2013
+  EXPECT_FALSE(h.out.elevator[kL0]);
+  EXPECT_EQ(h.out.ctr_offset_deg[kL1], 0.0);
+  // a low-passed error of 0.35 or more (contact expected, none felt) clears E
+  rf[kL1] = 1.0;
+  fc[kL1] = 0.0;
+  while (h.state.legs[kL1].error_lp < 0.35) h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  EXPECT_FALSE(h.out.elevator[kL1]);
+  // and so does a stance
+  rf[kL1] = 0.0;
+  fc[kL1] = 1.0;
+  for (int n = 0; n < 20; ++n) h.Tick(rf, fc, swing);
+  EXPECT_GT(h.state.legs[kL1].elevate, 0.7);
+  h.Tick(rf, fc, All(-1.0));
+  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  EXPECT_FALSE(h.out.elevator[kL1]);
 }
 
 TEST(Reflexes, GapCrossingTiltsUpThenTimesOut) {
@@ -304,6 +401,7 @@ TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
 
 #include "sarnwalk/control/adaptive_controller.h"
 #include "sarnwalk/forward_model/adaptive_neuron.h"
+#include "sarnwalk/neural/gaits.h"
 
 namespace sarnwalk::control {
 namespace {
@@ -331,6 +429,12 @@ TEST(AdaptiveController, TheAutoRuleIsTheForwardModelsOwnAndTheControlConditionH
   EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kManoonpong2013);
   config.reflex.rule = "dead-band";
   EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDeadBand);
+  config.reflex.rule = "auto";  // auto gives each kind of model the rule configured for it
+  config.reflex.rule_adaptive_neuron = "dasgupta2015";
+  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDasgupta2015);
+  config.reflex.rule_adaptive_neuron = "auto";
+  EXPECT_THROW(AdaptiveController{config}, UserError);
+  config.reflex.rule_adaptive_neuron = "manoonpong2013";
   // without forward models the prediction is the contact: only the dead-band rule makes that
   // zero error, whatever the rule asked for
   config.forward_models = nullptr;
@@ -338,6 +442,15 @@ TEST(AdaptiveController, TheAutoRuleIsTheForwardModelsOwnAndTheControlConditionH
   EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDeadBand);
   config.reflex.rule = "pid";
   EXPECT_THROW(AdaptiveController{config}, UserError);
+  // the dasgupta2015 rule takes its PID gains from the MI of the gait in use
+  config.forward_models = &an;
+  config.reflex.rule = "dasgupta2015";
+  for (const char* gait : {"wave", "tetrapod", "caterpillar"}) {
+    config.gait = gait;
+    const AdaptiveController c(config);
+    EXPECT_EQ(c.reflex_rule(), ReflexRule::kDasgupta2015);
+    EXPECT_EQ(c.reflex_params().mi, neural::GaitMi(gait)) << gait;
+  }
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ AdaptiveController::AdaptiveController(const ControllerConfig& config)
   Validate(params_.reflex);
   Validate(params_.gap);
   Validate(params_.climb);
+  params_.reflex.mi = neural::GaitMi(config.gait);  // the dasgupta2015 rule's PID gains
   const LegModels* models = config.forward_models;
   if (models != nullptr && (*models)[0]) {
     const int slot = GaitSlot(config.gait);
@@ -46,7 +47,7 @@ AdaptiveController::AdaptiveController(const ControllerConfig& config)
     rule_ = ReflexRule::kDeadBand;
   } else if (rule_ == ReflexRule::kAuto) {  // the rule of the forward models (reflexes.h)
     const bool an = models_[0]->name() == "adaptive-neuron";
-    rule_ = an ? ReflexRule::kManoonpong2013 : ReflexRule::kDeadBand;
+    rule_ = ParseReflexRule(an ? config.reflex.rule_adaptive_neuron : config.reflex.rule_sarn);
   }
   Reset();
 }

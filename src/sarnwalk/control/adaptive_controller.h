@@ -50,6 +50,8 @@ class AdaptiveController final : public Controller {
   const neural::LocomotionNetwork& network() const { return network_; }
   bool has_forward_models() const { return static_cast<bool>(models_[0]); }
   ReflexRule reflex_rule() const { return rule_; }
+  // the reflex parameters in use (with `mi` set from the gait)
+  const ReflexParams& reflex_params() const { return params_.reflex; }
 
  private:
   ControllerConfig params_;

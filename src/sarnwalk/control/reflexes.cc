@@ -21,7 +21,7 @@ ReflexRule ParseReflexRule(std::string_view name) {
     if (kReflexRuleNames[i] == name) return static_cast<ReflexRule>(i);
   }
   throw UserError("unknown reflex rule '" + std::string(name) +
-                  "'; valid: auto, dead-band, manoonpong2013");
+                  "'; valid: auto, dead-band, manoonpong2013, dasgupta2015");
 }
 
 namespace {
@@ -35,9 +35,36 @@ void StepLeg(const ReflexParams& p, ReflexRule rule, double rf, double fc, doubl
     s.search_peak = 0;
     s.search = 0;
     s.elevate = 0;
+    s.search_prev = s.search_last;
+    s.error_sum = 0;
   }
   s.swing = swing;
   s.delta = rf - fc;
+  if (rule == ReflexRule::kDasgupta2015) {
+    s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
+    s.predicted_signal = forward_model::LowPassFootSignal(s.predicted_signal, rf, p.an_foot_filter);
+    const double e = s.foot_signal - s.predicted_signal;
+    const double before = s.error_lp;
+    s.error_lp = p.rc_error_lowpass * before + (1.0 - p.rc_error_lowpass) * e;
+    const double magnitude = std::fabs(s.error_lp);
+    if (swing) {
+      s.elevate = s.error_lp < p.rc_elevate_below ? s.elevate + magnitude : 0.0;
+      return;
+    }
+    s.elevate = 0;
+    if (magnitude > p.rc_search_threshold) {
+      const double kp = 10.0 + std::exp(11.0 * p.mi);
+      const double kid = 0.5 + std::exp(11.0 * p.mi);
+      s.error_sum += magnitude;
+      s.search = std::min(kp * magnitude + kid * s.error_sum + kid * (s.error_lp - before),
+                          p.rc_search_max);
+    } else {
+      s.search = 0;
+    }
+    s.search_last = s.search;
+    s.search_peak = std::max(s.search_peak, s.search);
+    return;
+  }
   if (rule == ReflexRule::kManoonpong2013) {
     s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
     const double e = 2.0 * rf - (1.0 - s.foot_signal);  // f - o_f
@@ -73,7 +100,9 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
   for (int i = 0; i < kNumLegs; ++i) {
     StepLeg(reflex, rule, rf[i], fc[i], ctr_premotor[i], state.legs[i]);
   }
-  const bool an = rule == ReflexRule::kManoonpong2013;
+  // both original rules share the original's offset mapping and elevator
+  const bool an = rule == ReflexRule::kManoonpong2013 || rule == ReflexRule::kDasgupta2015;
+  const bool pid = rule == ReflexRule::kDasgupta2015;
 
   if (mode == BackboneMode::kGap) {
     const auto& r0 = state.legs[kR0];
@@ -107,7 +136,9 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
     const bool hind_leg = LegPosition(static_cast<Leg>(i)) == 2;
     const double hind = hind_leg ? (an ? reflex.an_hind_factor : reflex.hind_gain) : 1.0;
     if (!s.swing) {
-      const double a = an ? s.search : std::max(s.search - reflex.search_threshold, 0.0);
+      const double a = pid  ? s.search_prev / reflex.rc_prev_scale * s.search
+                       : an ? s.search
+                            : std::max(s.search - reflex.search_threshold, 0.0);
       const double ctr_gain = an ? reflex.an_ctr_gain : reflex.search_ctr_gain;
       const double fti_gain = an ? reflex.an_fti_gain : reflex.search_fti_gain;
       out.ctr_offset_deg[i] = hind * std::min(ctr_gain * a, reflex.search_ctr_max);

@@ -62,8 +62,11 @@
 //   time-outs: k > t_up -> tilt down (-down_bj), k > t_down -> back to normal, k > t_reset -> k = 0.
 //   Searching and elevation are off in this mode (as in the original gap controller).
 //
-// Two rules turn Delta into S and E (`rule`; "auto" = the rule of the forward model in use):
+// Three rules turn Delta into S and E (`rule`; "auto", the default, = `rule_sarn` for the SARN
+// models, default dead-band, and `rule_adaptive_neuron` for the adaptive-neuron models, default
+// manoonpong2013):
 //   dead-band (for the SARN models, above): the raw contact, a dead band d0, a threshold theta_s.
+//     Silent on flat ground, unlike the two original rules below (issue 5's flat-walking test).
 //   manoonpong2013 (for the adaptive-neuron models: the rule of the controller they come from,
 //   Manoonpong et al. 2013, reference controller.md 5.2-5.3, P-EACH `switchon_less_reflexes`),
 //   in the original's units e = f - o_f in [-2, 2], f the low-passed foot signal:
@@ -80,8 +83,28 @@
 //     TC frozen at its previous command (neural::LegAdaptation::elevator); no elevation memory.
 //     With the filter's lag E passes 0.7 after nearly every lift-off (the foot signal still says
 //     "contact" once the model says "swing"), so this elevator acts in most swings on flat ground.
-//   The stance/swing test is the same for both (the CTr efference copy at -1 = stance; the original
-//   reset at m_C > -0.7).
+//   dasgupta2015 (the error path of the authors' reservoir controller for this paper, P-ONE
+//   `option_fmodel = 6`, reference controller.md 5.4), in the same units:
+//     f(t) as above; p(t) = a (1 - 2 RF(t)) + (1 - a) p(t-1): the prediction through the same
+//     low-pass (the authors' ESN learned f itself; sarnwalk's SARN predicts the contact, eq. 8, so
+//     the filter is applied to its prediction), e = f - p = 2 LP(Delta)
+//     ebar(t) = l ebar(t-1) + (1 - l) e(t),  l = rc_error_lowpass = 0.95
+//     stance, |ebar| > rc_search_threshold = 0.45:  I += |ebar|,
+//            A = kp |ebar| + ki I + kd (ebar(t) - ebar(t-1)),  A <= rc_search_max = 500,
+//            kp = 10 + exp(11 MI), ki = kd = 0.5 + exp(11 MI) (MI of the gait in use);
+//     stance, |ebar| <= 0.45: A = 0 (I kept);  A_last = A every stance tick;
+//     swing: A_prev = A_last (the value at the end of the previous stance), A = I = 0;
+//     offsets (stance): CTr = (A_prev / rc_prev_scale) A an_ctr_gain, FTi likewise with
+//     an_fti_gain, hind legs x an_hind_factor (the original's mapping, shared with manoonpong2013;
+//     rc_prev_scale = max_scale = 100), capped at search_ctr_max / search_fti_max;
+//     E: in swing E += |ebar| while ebar < rc_elevate_below = 0.35, else E = 0; E = 0 in stance;
+//     E > an_elevate_threshold = 0.7 -> the original elevator (as manoonpong2013).
+//     With the SARN models on flat ground its searching is silent but its elevator is not: small
+//     |ebar| summed over a swing passes 0.7 in 0-5 % of the ticks per leg (tetrapod, seed 1, 60 s:
+//     R0 1, R1 43, R2 10, L0 47, L1 82, L2 25 of 1614; 2.94 m walked instead of 2.89 m). In gap
+//     mode the crossing reads the peak of A (other units than S: GapParams would need new values).
+//   The stance/swing test is the same for all rules (the CTr efference copy at -1 = stance; the
+//   originals reset at m_C > -0.7 or on a falling CTr signal).
 //
 // Climbing (reactive backbone control after Goldschmidt et al. 2014; reference 6.3):
 //   n0(t) = lp n0(t-1) + (1 - lp) max(US_right, US_left)     (range sensors, 1 = near)
@@ -100,12 +123,15 @@ enum class BackboneMode : int { kNone, kGap, kClimb, kCount };
 inline constexpr std::array<std::string_view, 3> kBackboneModeNames = {"none", "gap", "climb"};
 
 // how Delta accumulates (above); kAuto is resolved by the controller from its forward models.
-enum class ReflexRule : int { kAuto, kDeadBand, kManoonpong2013 };
-inline constexpr std::array<std::string_view, 3> kReflexRuleNames = {"auto", "dead-band",
-                                                                     "manoonpong2013"};
+enum class ReflexRule : int { kAuto, kDeadBand, kManoonpong2013, kDasgupta2015 };
+inline constexpr std::array<std::string_view, 4> kReflexRuleNames = {"auto", "dead-band",
+                                                                     "manoonpong2013",
+                                                                     "dasgupta2015"};
 
 struct ReflexParams {
-  std::string rule = "auto";     // auto, dead-band, manoonpong2013 (above)
+  std::string rule = "auto";     // auto, dead-band, manoonpong2013, dasgupta2015 (above)
+  std::string rule_sarn = "dead-band";                 // the rule `auto` gives the SARN models
+  std::string rule_adaptive_neuron = "manoonpong2013";  // ... and the adaptive-neuron models
   double dead_band = 0.5;        // d0, error below it does not accumulate
   // searching gains and limits; the rough course has stronger ones (experiment/trial.h)
   double search_ctr_gain = 1.0;  // g_ctr, deg per unit of S
@@ -144,12 +170,25 @@ struct ReflexParams {
   double an_elevate_threshold = 0.7;   // E above it lifts the leg
   double an_elevator_ctr_cmd = 1.0;    // normalized CTr command of the elevator
   double an_elevator_fti_cmd = 0.8;    // normalized FTi command of the elevator
+  // the dasgupta2015 rule (above)
+  double rc_error_lowpass = 0.95;      // l, weight of the old value in ebar
+  double rc_search_threshold = 0.45;   // |ebar| above it drives A
+  double rc_search_max = 500.0;        // largest A
+  double rc_prev_scale = 100.0;        // A_prev / this scales the offsets (max_scale)
+  double rc_elevate_below = 0.35;      // ebar below it accumulates into E in swing
+  // not a configuration key: the CPG's MI, set by the controller from its gait (PID gains)
+  double mi = 0.06;
 
   template <class V>
   void Visit(V& v) {
     v("rule", rule, {.doc = "how the prediction error accumulates (auto: the forward model's own, "
-                            "sarn dead-band, adaptive-neuron manoonpong2013)",
-                     .choices = {"auto", "dead-band", "manoonpong2013"}});
+                            "rule_sarn or rule_adaptive_neuron)",
+                     .choices = {"auto", "dead-band", "manoonpong2013", "dasgupta2015"}});
+    v("rule_sarn", rule_sarn, {.doc = "the rule of the SARN models under rule = auto",
+                               .choices = {"dead-band", "manoonpong2013", "dasgupta2015"}});
+    v("rule_adaptive_neuron", rule_adaptive_neuron,
+      {.doc = "the rule of the adaptive-neuron models under rule = auto",
+       .choices = {"dead-band", "manoonpong2013", "dasgupta2015"}});
     v("dead_band", dead_band, {.lo = 0.0, .hi = 1.0, .doc = "error below it does not accumulate"});
     v("search_ctr_gain", search_ctr_gain, {.unit = "deg", .lo = 0.0, .hi = 100.0,
                                            .doc = "CTr searching offset per unit accumulated error"});
@@ -202,6 +241,18 @@ struct ReflexParams {
       {.lo = -1.0, .hi = 1.0, .doc = "manoonpong2013: CTr command of the elevator (1 = fully up)"});
     v("an_elevator_fti_cmd", an_elevator_fti_cmd,
       {.lo = -1.0, .hi = 1.0, .doc = "manoonpong2013: FTi command of the elevator"});
+    v("rc_error_lowpass", rc_error_lowpass,
+      {.lo = 0.0, .hi = 1.0, .hi_open = true, .doc = "dasgupta2015: low-pass factor of the error"});
+    v("rc_search_threshold", rc_search_threshold,
+      {.lo = 0.0, .hi = 2.0, .doc = "dasgupta2015: |low-passed error| that drives searching"});
+    v("rc_search_max", rc_search_max,
+      {.lo = 0.0, .hi = 1e6, .doc = "dasgupta2015: largest searching value A"});
+    v("rc_prev_scale", rc_prev_scale,
+      {.lo = 0.0, .hi = 1e6, .lo_open = true,
+       .doc = "dasgupta2015: the previous step's A is divided by it to scale the offsets"});
+    v("rc_elevate_below", rc_elevate_below,
+      {.lo = -2.0, .hi = 2.0,
+       .doc = "dasgupta2015: low-passed error below it accumulates in swing"});
   }
 };
 
@@ -260,6 +311,11 @@ struct LegReflexState {
   double elevate_prev = 0;      // E at the end of the previous swing (own addition)
   bool elevating = false;       // elevation acted in the current/last swing (own addition)
   double foot_signal = -1;      // f, the low-passed foot signal (manoonpong2013; -1 = contact)
+  double predicted_signal = -1; // p, the low-passed prediction (dasgupta2015)
+  double error_lp = 0;          // ebar (dasgupta2015)
+  double error_sum = 0;         // I, sum of |ebar| over the stance (dasgupta2015)
+  double search_last = 0;       // A at the last stance tick (dasgupta2015)
+  double search_prev = 0;       // A_last of the previous stance (dasgupta2015)
 };
 
 struct ReflexState {

@@ -75,6 +75,12 @@ TEST(Sweep, ARerunReusesFinishedRecords) {
   EXPECT_FALSE(second[1].reused);
   EXPECT_TRUE(second[2].reused);
   EXPECT_EQ(second[0].summary, first[0].summary);
+  // the record knows the course's resolved parameters and the robot model it ran with
+  EXPECT_EQ(second[0].summary["params"]["course_resolved"]["max_height"].get<double>(), 0.08);
+  EXPECT_EQ(second[0].summary["params"]["models_fnv1a"], "none");
+  // another robot model text: nothing is reused
+  const auto third = RunSweep(Plan(), robot + "<!-- changed -->\n", 2, dir);
+  for (const auto& r : third) EXPECT_FALSE(r.reused) << r.id;
   std::filesystem::remove_all(dir);
 }
 

@@ -2,21 +2,44 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/serial.h"
+#include "sarnwalk/forward_model/model_file.h"
+#include "sarnwalk/sim/course.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 
 namespace sarnwalk::experiment {
 namespace {
 
-// the parameters that make a trial what it is (for reuse checks).
-nlohmann::json ParamsJson(const SweepTrial& t) {
+std::string Hex(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// the parameters that make a trial what it is (for reuse checks): the trial parameters, the
+// course's resolved parameters (so a changed course default is a different trial), and hashes of
+// the robot model text and of the forward models (a retrained model is a different trial).
+nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
+                          const std::string& models_hash) {
   TrialParams p = t.params;
   nlohmann::json j = io::ToJson(Flatten(p));
   j["course_params"] = t.params.course_params;
+  try {
+    const std::unique_ptr<sim::Course> course = sim::MakeCourse(p.course, p.course_params);
+    j["course_resolved"] = io::ToJson(course->Fields());
+  } catch (const std::exception&) {
+    j["course_resolved"] = nullptr;  // a bad course: the trial reports it
+  }
+  j["robot_fnv1a"] = robot_hash;
+  j["models_fnv1a"] = models_hash;
   j["labels"] = t.labels;
   return j;
 }
@@ -36,13 +59,22 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   const int total = static_cast<int>(trials.size());
+  const std::string robot_hash = Hex(Fnv1a64(robot_xml));
+  std::map<const forward_model::LegModels*, std::string> models_hash;  // once per model set
+  for (const SweepTrial& t : trials) {
+    const forward_model::LegModels* m = t.params.models.get();
+    if (m != nullptr && !models_hash.count(m)) {
+      models_hash[m] = Hex(Fnv1a64(forward_model::SerializeLegModels(*m)));
+    }
+  }
 
   auto work = [&] {
     for (size_t i = next++; i < trials.size(); i = next++) {
       const SweepTrial& t = trials[i];
       SweepRecord& rec = out[i];
       rec.id = t.id;
-      const nlohmann::json params = ParamsJson(t);
+      const auto* m = t.params.models.get();
+      const nlohmann::json params = ParamsJson(t, robot_hash, m ? models_hash.at(m) : "none");
       const std::filesystem::path file = records.empty() ? "" : records / (t.id + ".json");
       if (!file.empty() && std::filesystem::exists(file)) {
         try {

@@ -35,8 +35,12 @@ struct SweepRecord {
 // number of worker threads for `jobs` (0 = all cores).
 int EffectiveJobs(int jobs);
 
-// runs every trial; `records` may be empty (no records, no reuse). `progress(done, total)` is
-// called from worker threads (serialized). Returns the records in the order of `trials`.
+// runs every trial; `records` may be empty (no records, no reuse). A record in `records` is reused
+// only if it was written for the same parameters: the trial parameters, the course's resolved
+// parameters (defaults included), and the FNV-1a hashes of the robot model text and of the forward
+// models. A code change that keeps all of these (a new physics rule, a fixed bug) is not seen: run
+// with a fresh `records` directory then. `progress(done, total)` is called from worker threads
+// (serialized). Returns the records in the order of `trials`.
 std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
                                   int jobs, const std::filesystem::path& records,
                                   const std::function<void(int, int)>& progress = {});

@@ -19,7 +19,8 @@ def main(folder):
     conds = data["conditions"]
     if data["experiment"] == "elastic-terrain":
         models = sorted({c["forward_model"] for c in conds}, key=lambda m: m != "sarn")
-        fig, axes = plt.subplots(1, len(models), figsize=(4.5 * len(models), 3.6))
+        # one y scale for both panels, so the bars compare across models
+        fig, axes = plt.subplots(1, len(models), figsize=(4.5 * len(models), 3.6), sharey=True)
         for ax, model, letter in zip(axes, models, "ab"):
             cs = sorted((c for c in conds if c["forward_model"] == model), key=lambda c: c["elasticity"])
             names = {1.0: "hard\n(1.0)", 5.0: "moderate\n(5.0)", 10.0: "high\n(10.0)"}

@@ -40,6 +40,29 @@ TEST(ExperimentCli, SetOverridesTrialParametersButNotTheConditions) {
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
+TEST(ExperimentCli, ParamSetsACourseParameterButNotOneThatDefinesAConditionAndChecksItFirst) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_experiment_param_never";
+  std::filesystem::remove_all(dir);
+  auto r = RunCli("experiment elastic-terrain --out " + dir.string() + " --param elasticity=3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("course parameter 'elasticity' cannot be set in this experiment: it defines "
+                       "a condition (elasticity=1)"),
+            std::string::npos)
+      << r.err;
+  r = RunCli("experiment behaviours --out " + dir.string() + " --param width=0.2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'width' cannot be set in this experiment"), std::string::npos) << r.err;
+  r = RunCli("experiment elastic-terrain --out " + dir.string() + " --param friction=99");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("friction must be in [0.05, 5], got 99"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("using cached"), std::string::npos) << "checked before loading models";
+  r = RunCli("experiment elastic-terrain --out " + dir.string() + " --param friction");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("course parameter 'friction' must be name=value"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_train_cli_never";
   std::filesystem::remove_all(dir);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/experiments.h"
 
 namespace sarnwalk::experiment {
@@ -82,6 +83,16 @@ TEST(Sweep, ARerunReusesFinishedRecords) {
   const auto third = RunSweep(Plan(), robot + "<!-- changed -->\n", 2, dir);
   for (const auto& r : third) EXPECT_FALSE(r.reused) << r.id;
   std::filesystem::remove_all(dir);
+}
+
+TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
+  ExperimentParams e;
+  e.course_params = {"friction=2", "layer=0"};
+  EXPECT_EQ(WithCourseParams({"max_height=0.08", "elasticity=5"}, e),
+            (std::vector<std::string>{"max_height=0.08", "elasticity=5", "friction=2", "layer=0"}));
+  e.course_params = {"elasticity=2"};
+  EXPECT_THROW(WithCourseParams({"elasticity=5"}, e), UserError);
+  EXPECT_EQ(WithCourseParams({}, e), e.course_params);
 }
 
 TEST(Experiments, RegistryAndConditionSummaries) {

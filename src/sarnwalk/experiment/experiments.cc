@@ -45,9 +45,10 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
         SweepTrial t;
         t.id = std::string(run.label) + "_" + fm + "_" + std::to_string(seed);
         t.labels = {{"course", run.label}, {"forward_model", fm}};
+        std::vector<std::string> course_params = WithCourseParams(run.params, e);
         t.params = AdaptiveTrial(run.course, fm, seed, e.duration > 0 ? e.duration : run.duration,
                                  e, models);
-        t.params.course_params = run.params;
+        t.params.course_params = std::move(course_params);
         out.push_back(std::move(t));
       }
     }
@@ -63,9 +64,11 @@ std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvid
         SweepTrial t;
         t.id = std::string("rough_") + fm + "_e" + elasticity + "_" + std::to_string(seed);
         t.labels = {{"forward_model", fm}, {"elasticity", elasticity}};
+        std::vector<std::string> course_params =
+            WithCourseParams({"max_height=0.08", std::string("elasticity=") + elasticity}, e);
         t.params = AdaptiveTrial("rough", fm, seed, e.duration > 0 ? e.duration : 300, e, models);
         t.params.gait = "tetrapod";
-        t.params.course_params = {"max_height=0.08", std::string("elasticity=") + elasticity};
+        t.params.course_params = std::move(course_params);
         out.push_back(std::move(t));
       }
     }
@@ -101,6 +104,29 @@ TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentPar
   return p;
 }
 
+std::vector<std::string> WithCourseParams(const std::vector<std::string>& condition,
+                                          const ExperimentParams& params) {
+  const auto name_of = [](const std::string& assignment) {
+    const size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UserError("course parameter '" + assignment + "' must be name=value");
+    }
+    return assignment.substr(0, eq);
+  };
+  std::vector<std::string> out = condition;
+  for (const std::string& assignment : params.course_params) {
+    const std::string name = name_of(assignment);
+    for (const std::string& own : condition) {
+      if (name_of(own) == name) {
+        throw UserError("course parameter '" + name +
+                        "' cannot be set in this experiment: it defines a condition (" + own + ")");
+      }
+    }
+    out.push_back(assignment);
+  }
+  return out;
+}
+
 const std::vector<ExperimentEntry>& ExperimentRegistry() {
   static const std::vector<ExperimentEntry> kExperiments = {
       {"behaviours", "every default course with the SARN forward models and without (issue 5)",
@@ -131,8 +157,15 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
                                const std::function<void(int, int)>& progress) {
   ExperimentParams p = params;
   Validate(p);
+  // bad input fails before any model is loaded or trained and before any trial runs
+  const ModelProvider no_models = [](const std::string&) {
+    return std::shared_ptr<const forward_model::LegModels>();
+  };
+  for (SweepTrial& t : experiment.plan(p, no_models)) {
+    t.params.forward_model = "none";  // the models are checked when they are loaded
+    ValidateTrial(t.params);
+  }
   const std::vector<SweepTrial> plan = experiment.plan(p, models);
-  for (const auto& t : plan) ValidateTrial(t.params);  // bad input fails before any trial runs
   ExperimentResult result;
   result.name = std::string(experiment.name);
   result.records = RunSweep(plan, robot_xml, p.jobs, records, progress);

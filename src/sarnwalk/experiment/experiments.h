@@ -32,6 +32,10 @@ struct ExperimentParams {
   // experiment sets itself are refused (ExperimentTrialDefaults).
   std::filesystem::path config_file;
   std::vector<std::string> sets;
+  // course-parameter overrides for every trial ("name=value", as `run --param`), after the
+  // parameters the experiment gives each condition; a name the experiment sets for a condition
+  // (elasticity in elastic-terrain, width on the 0.24 m gap) is refused (WithCourseParams).
+  std::vector<std::string> course_params;
 
   template <class V>
   void Visit(V& v) {
@@ -47,6 +51,11 @@ struct ExperimentParams {
 // value, or for a change of a key that defines the experiment's conditions (course, controller,
 // forward_model, seed, duration, gait, stop_at_goal).
 TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentParams& params);
+
+// `condition` (a condition's own course parameters) followed by params.course_params; throws
+// UserError for an override without '=' or of a name that `condition` sets.
+std::vector<std::string> WithCourseParams(const std::vector<std::string>& condition,
+                                          const ExperimentParams& params);
 
 struct ConditionSummary {
   std::vector<std::pair<std::string, std::string>> labels;  // the condition's labels, in order

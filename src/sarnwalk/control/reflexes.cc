@@ -26,6 +26,56 @@ ReflexRule ParseReflexRule(std::string_view name) {
 
 namespace {
 
+// one tick of each rule of reflexes.h for one leg in phase `s.swing` (the resets at the start of a
+// swing are done by StepLeg).
+void AccumulateDeadBand(const ReflexParams& p, LegReflexState& s) {
+  if (s.swing) {
+    s.elevate += std::max(-s.delta - p.dead_band, 0.0);
+  } else {
+    s.search += std::max(s.delta - p.dead_band, 0.0);
+    s.search_peak = std::max(s.search_peak, s.search);
+  }
+}
+
+void AccumulateManoonpong2013(const ReflexParams& p, double rf, double fc, LegReflexState& s) {
+  s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
+  const double e = 2.0 * rf - (1.0 - s.foot_signal);  // f - o_f
+  if (!s.swing) {
+    s.search += std::fabs(e);
+    s.search_peak = std::max(s.search_peak, s.search);
+  }
+  if (e < 0) {
+    s.elevate += -e;
+  } else if (e > 0) {
+    s.elevate = 0;
+  }
+}
+
+void AccumulateDasgupta2015(const ReflexParams& p, double rf, double fc, LegReflexState& s) {
+  s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
+  s.predicted_signal = forward_model::LowPassFootSignal(s.predicted_signal, rf, p.an_foot_filter);
+  const double e = s.foot_signal - s.predicted_signal;
+  const double before = s.error_lp;
+  s.error_lp = p.rc_error_lowpass * before + (1.0 - p.rc_error_lowpass) * e;
+  const double magnitude = std::fabs(s.error_lp);
+  if (s.swing) {
+    s.elevate = s.error_lp < p.rc_elevate_below ? s.elevate + magnitude : 0.0;
+    return;
+  }
+  s.elevate = 0;
+  if (magnitude > p.rc_search_threshold) {
+    const double kp = 10.0 + std::exp(11.0 * p.mi);
+    const double kid = 0.5 + std::exp(11.0 * p.mi);  // ki = kd
+    s.error_sum += magnitude;
+    s.search =
+        std::min(kp * magnitude + kid * s.error_sum + kid * (s.error_lp - before), p.rc_search_max);
+  } else {
+    s.search = 0;
+  }
+  s.search_last = s.search;
+  s.search_peak = std::max(s.search_peak, s.search);
+}
+
 void StepLeg(const ReflexParams& p, ReflexRule rule, double rf, double fc, double ctr_premotor,
              LegReflexState& s) {
   const bool swing = ctr_premotor > -1.0;
@@ -40,50 +90,19 @@ void StepLeg(const ReflexParams& p, ReflexRule rule, double rf, double fc, doubl
   }
   s.swing = swing;
   s.delta = rf - fc;
-  if (rule == ReflexRule::kDasgupta2015) {
-    s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
-    s.predicted_signal = forward_model::LowPassFootSignal(s.predicted_signal, rf, p.an_foot_filter);
-    const double e = s.foot_signal - s.predicted_signal;
-    const double before = s.error_lp;
-    s.error_lp = p.rc_error_lowpass * before + (1.0 - p.rc_error_lowpass) * e;
-    const double magnitude = std::fabs(s.error_lp);
-    if (swing) {
-      s.elevate = s.error_lp < p.rc_elevate_below ? s.elevate + magnitude : 0.0;
-      return;
-    }
-    s.elevate = 0;
-    if (magnitude > p.rc_search_threshold) {
-      const double kp = 10.0 + std::exp(11.0 * p.mi);
-      const double kid = 0.5 + std::exp(11.0 * p.mi);
-      s.error_sum += magnitude;
-      s.search = std::min(kp * magnitude + kid * s.error_sum + kid * (s.error_lp - before),
-                          p.rc_search_max);
-    } else {
-      s.search = 0;
-    }
-    s.search_last = s.search;
-    s.search_peak = std::max(s.search_peak, s.search);
-    return;
-  }
-  if (rule == ReflexRule::kManoonpong2013) {
-    s.foot_signal = forward_model::LowPassFootSignal(s.foot_signal, fc, p.an_foot_filter);
-    const double e = 2.0 * rf - (1.0 - s.foot_signal);  // f - o_f
-    if (!swing) {
-      s.search += std::fabs(e);
-      s.search_peak = std::max(s.search_peak, s.search);
-    }
-    if (e < 0) {
-      s.elevate += -e;
-    } else if (e > 0) {
-      s.elevate = 0;
-    }
-    return;
-  }
-  if (swing) {
-    s.elevate += std::max(-s.delta - p.dead_band, 0.0);
-  } else {
-    s.search += std::max(s.delta - p.dead_band, 0.0);
-    s.search_peak = std::max(s.search_peak, s.search);
+  switch (rule) {
+    case ReflexRule::kDeadBand:
+      AccumulateDeadBand(p, s);
+      break;
+    case ReflexRule::kManoonpong2013:
+      AccumulateManoonpong2013(p, rf, fc, s);
+      break;
+    case ReflexRule::kDasgupta2015:
+      AccumulateDasgupta2015(p, rf, fc, s);
+      break;
+    case ReflexRule::kAuto:
+      assert(false && "the controller resolves auto");
+      break;
   }
 }
 
@@ -177,7 +196,8 @@ void StepReflexes(const ReflexParams& reflex, const GapParams& gap, const ClimbP
     const double range = std::max(front_range[0], front_range[1]);
     state.climb_n0 = climb.lowpass * state.climb_n0 + (1 - climb.lowpass) * range;
     const bool front_lost = fc[kR0] < 0.5 && fc[kL0] < 0.5 && state.climb_n0 < 0.1;
-    state.climb_n4 = climb.lowpass * state.climb_n4 - (1 - climb.lowpass) * (front_lost ? 1.0 : 0.0);
+    state.climb_n4 =
+        climb.lowpass * state.climb_n4 - (1 - climb.lowpass) * (front_lost ? 1.0 : 0.0);
     bj = std::min(climb.up_gain * state.climb_n0, climb.up_max) + climb.down_max * state.climb_n4;
   }
   state.backbone_offset = bj;

@@ -11,9 +11,9 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/serial.h"
 #include "sarnwalk/forward_model/model_file.h"
-#include "sarnwalk/sim/course.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
+#include "sarnwalk/sim/course.h"
 
 namespace sarnwalk::experiment {
 namespace {

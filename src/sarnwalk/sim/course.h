@@ -24,10 +24,9 @@ namespace sarnwalk::sim {
 
 // contact properties of all terrain of a course.
 struct GroundParams {
-  double elasticity = 1.0;  // 1 = hard, 5 = moderately, 10 = highly elastic (elasticity.h)
-  double friction = 1.0;    // sliding friction coefficient of the terrain
-  double layer =
-      kElasticLayer;  // m, thickness of the elastic layer over a rigid base (elasticity.h)
+  double elasticity = 1.0;       // 1 = hard, 5 = moderately, 10 = highly elastic (elasticity.h)
+  double friction = 1.0;         // sliding friction coefficient of the terrain
+  double layer = kElasticLayer;  // m, elastic layer over a rigid base (elasticity.h)
 
   template <class V>
   void Visit(V& v) {

@@ -20,46 +20,42 @@ TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// runs `sarnwalk experiment <args> --out <dir>`, which must exit 2 with `message` in its errors.
+testing::CliResult ExpectRefused(const std::string& args, const std::filesystem::path& dir,
+                                 const std::string& message) {
+  auto r = RunCli("experiment " + args + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << args;
+  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  return r;
+}
+
 // --set changes a trial parameter of every trial; the keys that define the conditions are refused,
 // and a bad key or value fails before anything is written.
 TEST(ExperimentCli, SetOverridesTrialParametersButNotTheConditions) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_experiment_set_never";
   std::filesystem::remove_all(dir);
-  auto r = RunCli("experiment elastic-terrain --out " + dir.string() + " --set seed=3");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("'seed' cannot be set in an experiment"), std::string::npos) << r.err;
-  r = RunCli("experiment behaviours --out " + dir.string() + " --set forward_model=none");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("'forward_model' cannot be set"), std::string::npos) << r.err;
-  r = RunCli("experiment elastic-terrain --out " + dir.string() + " --set reflex.rule=pid");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("reflex.rule must be one of: auto, dead-band, manoonpong2013, "
-                       "dasgupta2015, got pid"),
-            std::string::npos)
-      << r.err;
+  ExpectRefused("elastic-terrain --set seed=3", dir, "'seed' cannot be set in an experiment");
+  ExpectRefused("behaviours --set forward_model=none", dir, "'forward_model' cannot be set");
+  ExpectRefused(
+      "elastic-terrain --set reflex.rule=pid", dir,
+      "reflex.rule must be one of: auto, dead-band, manoonpong2013, dasgupta2015, got pid");
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
+// --param sets a course parameter of every trial, but not one that defines a condition; every
+// value is checked before any model is loaded and before anything is written.
 TEST(ExperimentCli, ParamSetsACourseParameterButNotOneThatDefinesAConditionAndChecksItFirst) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_experiment_param_never";
   std::filesystem::remove_all(dir);
-  auto r = RunCli("experiment elastic-terrain --out " + dir.string() + " --param elasticity=3");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("course parameter 'elasticity' cannot be set in this experiment: it defines "
-                       "a condition (elasticity=1)"),
-            std::string::npos)
-      << r.err;
-  r = RunCli("experiment behaviours --out " + dir.string() + " --param width=0.2");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("'width' cannot be set in this experiment"), std::string::npos) << r.err;
-  r = RunCli("experiment elastic-terrain --out " + dir.string() + " --param friction=99");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("friction must be in [0.05, 5], got 99"), std::string::npos) << r.err;
+  ExpectRefused("elastic-terrain --param elasticity=3", dir,
+                "course parameter 'elasticity' cannot be set in this experiment: it defines a "
+                "condition (elasticity=1)");
+  ExpectRefused("behaviours --param width=0.2", dir, "'width' cannot be set in this experiment");
+  const auto r = ExpectRefused("elastic-terrain --param friction=99", dir,
+                               "friction must be in [0.05, 5], got 99");
   EXPECT_EQ(r.err.find("using cached"), std::string::npos) << "checked before loading models";
-  r = RunCli("experiment elastic-terrain --out " + dir.string() + " --param friction");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("course parameter 'friction' must be name=value"), std::string::npos)
-      << r.err;
+  ExpectRefused("elastic-terrain --param friction", dir,
+                "course parameter 'friction' must be name=value");
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
@@ -68,7 +64,8 @@ TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
   std::filesystem::remove_all(dir);
   auto r = RunCli("train --out " + dir.string() + " --set sarn.sarn.reservoir.units=0");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("sarn.sarn.reservoir.units must be in [1, 100000], got 0"), std::string::npos)
+  EXPECT_NE(r.err.find("sarn.sarn.reservoir.units must be in [1, 100000], got 0"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir));
   r = RunCli("train --forward-model lstm");

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -17,12 +16,6 @@
 
 namespace sarnwalk::experiment {
 namespace {
-
-std::string Hex(std::uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 // the parameters that make a trial what it is (for reuse checks): the trial parameters, the
 // course's resolved parameters (so a changed course default is a different trial), and hashes of
@@ -59,12 +52,12 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   const int total = static_cast<int>(trials.size());
-  const std::string robot_hash = Hex(Fnv1a64(robot_xml));
+  const std::string robot_hash = HexU64(Fnv1a64(robot_xml));
   std::map<const forward_model::LegModels*, std::string> models_hash;  // once per model set
   for (const SweepTrial& t : trials) {
     const forward_model::LegModels* m = t.params.models.get();
     if (m != nullptr && !models_hash.count(m)) {
-      models_hash[m] = Hex(Fnv1a64(forward_model::SerializeLegModels(*m)));
+      models_hash[m] = HexU64(Fnv1a64(forward_model::SerializeLegModels(*m)));
     }
   }
 

@@ -72,7 +72,6 @@ void AccumulateDasgupta2015(const ReflexParams& p, double rf, double fc, LegRefl
   } else {
     s.search = 0;
   }
-  s.search_last = s.search;
   s.search_peak = std::max(s.search_peak, s.search);
 }
 
@@ -82,10 +81,10 @@ void StepLeg(const ReflexParams& p, ReflexRule rule, double rf, double fc, doubl
   if (swing && !s.swing) {  // start of a swing: reset, remember the stance's peak
     s.search_peak_prev = s.search_peak;
     s.elevate_prev = s.elevate;  // own addition: E at the end of the previous swing
+    s.search_prev = s.search;    // S (or A) at the last stance tick
     s.search_peak = 0;
     s.search = 0;
     s.elevate = 0;
-    s.search_prev = s.search_last;
     s.error_sum = 0;
   }
   s.swing = swing;

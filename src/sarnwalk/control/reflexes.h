@@ -314,8 +314,7 @@ struct LegReflexState {
   double predicted_signal = -1; // p, the low-passed prediction (dasgupta2015)
   double error_lp = 0;          // ebar (dasgupta2015)
   double error_sum = 0;         // I, sum of |ebar| over the stance (dasgupta2015)
-  double search_last = 0;       // A at the last stance tick (dasgupta2015)
-  double search_prev = 0;       // A_last of the previous stance (dasgupta2015)
+  double search_prev = 0;       // S at the last tick of the previous stance (dasgupta2015: A_prev)
 };
 
 struct ReflexState {

@@ -32,12 +32,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
-find_package(mujoco REQUIRED)
-if(NOT EXISTS /usr/include/libqhull_r)  # Debian packaging bug workaround (see mujoco notes)
-  get_target_property(_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-  list(FILTER _mj_inc EXCLUDE REGEX "libqhull_r")
-  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_inc}")
-endif()
+include(cmake/mujoco.cmake)  # MuJoCo's official package in .venv/
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 
@@ -98,6 +93,11 @@ foreach(mod common neural reservoir forward_model control sim io experiment cli)
     target_link_libraries(${mod}_tests PRIVATE ${_deps_${mod}} GTest::gtest_main GTest::gmock)
     if(mod STREQUAL "cli")
       add_dependencies(${mod}_tests sarnwalk)  # the CLI tests run the real executable
+      # a stand-in for another libmujoco, preloaded by mujoco_cli_test.cc
+      add_library(fake_mujoco_version SHARED ${CMAKE_SOURCE_DIR}/tests/cli/fake_mujoco_version.cc)
+      add_dependencies(${mod}_tests fake_mujoco_version)
+      target_compile_definitions(${mod}_tests PRIVATE
+                                 SARNWALK_FAKE_MUJOCO_VERSION="$<TARGET_FILE:fake_mujoco_version>")
     endif()
     gtest_discover_tests(${mod}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS ${mod})

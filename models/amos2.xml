@@ -1,5 +1,5 @@
 <!--
-  AMOS II v2 with backbone joint (useBack=1), for MuJoCo 2.2.2.
+  AMOS II v2 with backbone joint (useBack=1), for MuJoCo 4 (the official package, cmake/mujoco.cmake).
   Dimensions, masses, joint ranges and sensor placements follow the lpzrobots model
   (shared/reference/robot-model.md, sections 1-4); units are m, kg, degrees (compiler angle="degree").
 
@@ -65,8 +65,8 @@
   <compiler angle="degree" inertiafromgeom="true" autolimits="true"/>
   <!-- timestep is overwritten by Simulation (control_period / substeps); Euler: implicit joint damping -->
   <option timestep="0.00465" integrator="Euler" gravity="0 0 -9.81" cone="elliptic"/>
-  <!-- static buffers for rough terrain (MuJoCo 2.2.2 has no dynamic arena). njmax costs njmax^2
-       doubles (efc_AR), so 1200 (11 MB) rather than more; a full buffer is a warning -> kUnstable -->
+  <!-- memory for rough terrain: njmax (a legacy attribute in MuJoCo 4) reserves the arena memory
+       that 1200 constraints would need; a full arena or contact buffer is a warning -> kUnstable -->
   <size nconmax="300" njmax="1200"/>
 
   <visual>

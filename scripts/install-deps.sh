@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages sarnwalk needs to build, test and render, only those missing.
-# Safe to run twice; runs `apt-get update` only when something has to be installed.
+# Installs what sarnwalk needs to build, test and render, only what is missing:
+#   1. the Debian 12 packages below;
+#   2. the project's Python virtual environment .venv/ with the exact versions of
+#      scripts/requirements.txt (MuJoCo's official package among them: the C++ core links its
+#      shared library and headers, see cmake/mujoco.cmake).
+# Safe to run twice; runs `apt-get update` only when a Debian package has to be installed, and pip
+# only when the requirements changed since the last install (a stamp in .venv/).
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   build-essential cmake pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
-  libmujoco-dev libqhull-dev
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   liblodepng-dev libosmesa6-dev
-  ffmpeg python3-matplotlib clang-format
+  ffmpeg python3-matplotlib python3-venv clang-format
 )
 
 missing=()
@@ -20,14 +25,29 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+  echo "install-deps: all ${#packages[@]} Debian packages present"
+else
+  echo "install-deps: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-sudo_cmd=()
-if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+venv="$root/.venv"
+requirements="$root/scripts/requirements.txt"
+stamp="$venv/.sarnwalk-requirements"
+if [ ! -x "$venv/bin/python" ]; then
+  echo "install-deps: creating the virtual environment $venv"
+  /usr/bin/python3 -m venv "$venv"
+fi
+if ! cmp -s "$requirements" "$stamp"; then
+  echo "install-deps: installing scripts/requirements.txt into .venv"
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --require-virtualenv \
+    -r "$requirements"
+  cp "$requirements" "$stamp"
+else
+  echo "install-deps: .venv matches scripts/requirements.txt"
+fi
 echo "install-deps: done"

@@ -7,10 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <memory>
 
 #include "sarnwalk/sim/course.h"
+#include "sarnwalk/sim/model_loader.h"
 #include "sarnwalk/sim/terrain_probe.h"
 
 namespace sarnwalk::sim {
@@ -35,15 +34,7 @@ DropResult DropBox(double e, double layer = 0.0) {
       "conaffinity=\"1\"/></body>\n";
   std::string xml = TerrainOnlyXml(w);
   xml.insert(xml.find("<asset>"), "<option timestep=\"0.00465\"/>\n  ");
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  mj_makeEmptyFileVFS(vfs.get(), "drop.xml", static_cast<int>(xml.size()));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "drop.xml")], xml.data(), xml.size());
-  char err[1000] = "";
-  UniqueMjModel m(mj_loadXML("drop.xml", vfs.get(), err, sizeof err));
-  mj_deleteVFS(vfs.get());
-  EXPECT_TRUE(m) << err;
-  if (!m) return {};
+  UniqueMjModel m(LoadModelXml(xml));
   UniqueMjData d(mj_makeData(m.get()));
   DropResult r;
   bool impacted = false, rising = false;

@@ -4,6 +4,7 @@
 #include "sarnwalk/cli/commands.h"
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/io/files.h"
+#include "sarnwalk/sim/mujoco_version.h"
 #include "sarnwalk/version.h"
 
 namespace sarnwalk::cli {
@@ -52,7 +53,14 @@ int main(int argc, char** argv) {
   CLI::App app{"sarnwalk: AMOS II hexapod with CPG control and self-adaptive reservoir forward "
                "models (Dasgupta et al. 2015)",
                "sarnwalk"};
-  app.set_version_flag("--version", std::string("sarnwalk ") + kVersion);
+  try {
+    sim::RequireMatchingMujoco();
+  } catch (const UserError& e) {
+    std::cerr << "sarnwalk: " << e.what() << "\n";
+    return 1;
+  }
+  app.set_version_flag("--version", std::string("sarnwalk ") + kVersion + " (MuJoCo " +
+                                        sim::MujocoVersion() + ")");
   app.require_subcommand(1);
   cli::Context ctx;
   cli::AddCpgCommand(app, ctx);

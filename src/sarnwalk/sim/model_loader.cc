@@ -1,14 +1,13 @@
 #include "sarnwalk/sim/model_loader.h"
 
 #include <algorithm>
-#include <cstring>
-#include <memory>
 #include <mutex>
 
 #include <mujoco/mujoco.h>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/sim/mujoco_messages.h"
+#include "sarnwalk/sim/mujoco_version.h"
 
 namespace sarnwalk::sim {
 namespace {
@@ -24,6 +23,25 @@ void ReplaceMarker(std::string& xml, std::string_view marker, const std::string&
 
 std::mutex compile_mutex;
 
+// MuJoCo's in-memory file system holding one file (a copy of `text`), deleted on every way out.
+class SingleFileVfs {
+ public:
+  SingleFileVfs(const char* name, const std::string& text) {
+    mj_defaultVFS(&vfs_);
+    if (mj_addBufferVFS(&vfs_, name, text.data(), static_cast<int>(text.size())) != 0) {
+      mj_deleteVFS(&vfs_);
+      throw UserError("MuJoCo: cannot create the in-memory model file");
+    }
+  }
+  ~SingleFileVfs() { mj_deleteVFS(&vfs_); }
+  SingleFileVfs(const SingleFileVfs&) = delete;
+  SingleFileVfs& operator=(const SingleFileVfs&) = delete;
+  const mjVFS* get() const { return &vfs_; }
+
+ private:
+  mjVFS vfs_;
+};
+
 }  // namespace
 
 std::string ComposeModelXml(const std::string& robot_xml, const CourseWorld& world) {
@@ -34,15 +52,10 @@ std::string ComposeModelXml(const std::string& robot_xml, const CourseWorld& wor
 }
 
 mjModel* LoadModelXml(const std::string& xml, std::string* warning) {
+  RequireMatchingMujoco();
   InstallMujocoHandlers();
   constexpr char kName[] = "sarnwalk_model.xml";
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: never on the stack
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0) {
-    throw UserError("MuJoCo: cannot create the in-memory model file");
-  }
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), kName)], xml.data(), xml.size());
-
+  const SingleFileVfs vfs(kName, xml);
   char error[1024] = "";
   mjModel* model = nullptr;
   {
@@ -50,11 +63,9 @@ mjModel* LoadModelXml(const std::string& xml, std::string* warning) {
     try {
       model = mj_loadXML(kName, vfs.get(), error, sizeof error);
     } catch (const MujocoError& e) {
-      mj_deleteVFS(vfs.get());
       throw UserError(std::string("MuJoCo error while compiling the model: ") + e.what());
     }
   }
-  mj_deleteVFS(vfs.get());
   if (model == nullptr) throw UserError(std::string("MuJoCo could not compile the model: ") + error);
   if (error[0] != '\0') {  // a compiler warning
     if (warning != nullptr) {

@@ -1,10 +1,10 @@
 #pragma once
-// Robot + course -> one compiled mjModel, all in memory (a heap-allocated mjVFS, no temp files).
+// Robot + course -> one compiled mjModel, all in memory (MuJoCo's virtual file system, no temp files).
 //
 // models/amos2.xml holds the robot only and two marker comments, <!-- COURSE_ASSET --> inside
 // <asset> and <!-- COURSE_WORLDBODY --> inside <worldbody>; ComposeModelXml replaces them with the
 // course's asset_xml and worldbody_xml (sim/world.h). The composed text is kept by the caller, since
-// MuJoCo 2.2.2's mj_saveLastXML saves whatever XML was parsed last in the process.
+// MuJoCo's mj_saveLastXML saves whatever XML was parsed last in the process.
 #include <string>
 
 #include <mujoco/mujoco.h>

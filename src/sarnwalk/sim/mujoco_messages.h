@@ -1,16 +1,16 @@
 #pragma once
 // MuJoCo's process-wide message hooks, made per-simulation and thread-safe.
 //
-// mju_user_warning / mju_user_error are global function pointers in MuJoCo 2.2.2. They are installed
+// mju_user_warning / mju_user_error are global function pointers in MuJoCo. They are installed
 // once (InstallMujocoHandlers, idempotent, thread-safe) and never uninstalled, so MuJoCo never prints
 // to stdout or writes MUJOCO_LOG.TXT. A warning is counted in the sink that the calling thread has
 // made current with a ScopedMessageSink (thread_local), or in a process-wide atomic counter when none
 // is current. An error throws MujocoError out of the MuJoCo call that raised it (libmujoco is built
 // with unwind tables); callers turn it into UserError (loading) or SimStatus::kUnstable (stepping).
 //
-// Caveat (MuJoCo 2.2.2): mj_loadXML temporarily swaps the global hooks for its own while compiling,
-// so a warning raised in another thread during a compile goes to the compiler. LoadModelXml
-// (model_loader.h) serializes compiles; compile worlds before starting stepping threads.
+// Caveat: MuJoCo's XML compiler reports its own errors and warnings through the error buffer of
+// mj_loadXML (model_loader.h), which may install handlers of its own while it compiles;
+// LoadModelXml serializes compiles, and worlds are compiled before stepping threads start.
 #include <stdexcept>
 #include <string>
 

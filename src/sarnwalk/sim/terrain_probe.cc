@@ -22,7 +22,7 @@ double SurfaceHeight(const mjModel* model, const mjData* data, double x, double 
   const mjtNum pnt[3] = {x, y, kTop};
   const mjtNum vec[3] = {0, 0, -1};
   int geom = -1;
-  const mjtNum dist = mj_ray(model, data, pnt, vec, nullptr, 1, -1, &geom);
+  const mjtNum dist = mj_ray(model, data, pnt, vec, nullptr, 1, -1, &geom, nullptr);
   if (dist < 0) return -std::numeric_limits<double>::infinity();
   return kTop - dist;
 }

@@ -10,8 +10,9 @@
 
 namespace sarnwalk::sim {
 
-// vertex heights of one <hfield> asset of the course (MuJoCo 2.2.2 has no XML attribute for
-// them): written into the compiled model by WriteHeightfields (model_loader.h).
+// vertex heights of one <hfield> asset of the course: written into the compiled model by
+// WriteHeightfields (model_loader.h), as they are (the XML attribute `elevation` would rescale
+// them by their own minimum and maximum).
 struct HeightfieldData {
   std::string name;         // the <hfield> asset's name
   int nrow = 0, ncol = 0;   // rows along y (row 0 at -y), columns along x

@@ -13,6 +13,7 @@
 //   rtf_loop   simulated s / wall s of the closed loop alone (first to last tick)
 //   rtf_bare   simulated s / wall s of the bare MuJoCo loop
 //   overhead   rtf_bare / rtf_loop - 1: what the controller, reservoirs and bookkeeping add
+//   dist_m     how far the trial walked (a change of the physics shows here)
 // Each arm is timed `repeats` times, alternating, and its fastest time kept.
 // Targets (issue 13): flat rtf_trial >= 150, stairs >= 120, overhead <= 3 %.
 #include <benchmark/benchmark.h>
@@ -114,11 +115,12 @@ void BM_ClosedLoopVsBareMujoco(benchmark::State& state, const std::string& cours
   params.duration = kDuration;
   params.models = SarnModels();
   for (auto _ : state) {
-    double trial_wall = 1e300, loop_wall = 1e300, bare_wall = 1e300, sim_time = 0.0;
+    double trial_wall = 1e300, loop_wall = 1e300, bare_wall = 1e300, sim_time = 0.0, dist = 0.0;
     bool identical = true;
     for (int r = 0; r < kRepeats; ++r) {
       const Recording rec = RunClosedLoop(params);
       sim_time = rec.result.sim_time_s;
+      dist = rec.result.distance_m;
       trial_wall = std::min(trial_wall, rec.result.wall_time_s);
       loop_wall = std::min(loop_wall, std::chrono::duration<double>(rec.last - rec.first).count());
       std::vector<mjtNum> bare_qpos;
@@ -130,6 +132,7 @@ void BM_ClosedLoopVsBareMujoco(benchmark::State& state, const std::string& cours
       break;
     }
     state.counters["sim_s"] = sim_time;
+    state.counters["dist_m"] = dist;
     state.counters["rtf_trial"] = sim_time / trial_wall;
     state.counters["rtf_loop"] = sim_time / loop_wall;
     state.counters["rtf_bare"] = sim_time / bare_wall;

@@ -23,15 +23,16 @@ inline std::string Slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// runs `sarnwalk <args>` through the shell; args are passed verbatim, after the optional
-// environment assignments `env` ("NAME=value ...").
-inline CliResult RunCli(const std::string& args, const std::string& env = "") {
+// runs `sarnwalk <args>` through the shell; args are passed verbatim, after the optional shell
+// words `prefix` (environment assignments "NAME=value", or "cd DIR &&").
+inline CliResult RunCli(const std::string& args, const std::string& prefix = "") {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("sarnwalk_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::create_directories(dir);
-  const std::string cmd = (env.empty() ? "" : env + " ") + std::string(SARNWALK_BINARY) + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string() + " </dev/null";
+  const std::string cmd = (prefix.empty() ? "" : prefix + " ") + std::string(SARNWALK_BINARY) +
+                          " " + args + " >" + (dir / "out").string() + " 2>" +
+                          (dir / "err").string() + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

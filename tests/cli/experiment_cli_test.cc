@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
 
 #include "cli/cli_test_util.h"
 
@@ -18,6 +22,23 @@ TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
   EXPECT_NE(r.err.find("trials must be in [1, 10000], got 0"), std::string::npos) << r.err;
   r = RunCli("experiment behaviours --format yaml");
   EXPECT_EQ(r.exit_code, 2);
+}
+
+// the output folder reaches the plot script as one argument, through no shell: quotes and ';' in it
+// run nothing.
+TEST(ExperimentCli, AnOutputFolderWithQuotesRunsNoCommand) {
+  const auto base = std::filesystem::temp_directory_path() /
+                    ("sarnwalk_experiment_quote_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  std::filesystem::create_directories(base);
+  const auto marker = base / "injected";
+  const std::string out = (base / "q").string() + "'; touch " + marker.string() + "; echo '";
+  const auto r = RunCli("experiment behaviours --trials 1 --duration 0.1 --jobs 2 --out \"" + out +
+                        "\"");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "trials.csv")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(marker));
+  std::filesystem::remove_all(base);
 }
 
 // runs `sarnwalk experiment <args> --out <dir>`, which must exit 2 with `message` in its errors.

@@ -103,5 +103,18 @@ TEST(RunCli, SnapshotsAtChosenTimes) {
   std::filesystem::remove_all(dir);
 }
 
+// a video name that starts with '-' is a file name for ffmpeg, not an option.
+TEST(RunCli, AVideoNameStartingWithADashIsAFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_dash_video";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto r = RunCli("run flat --duration 0.5 --width 160 --height 120 --video=-x.mp4",
+                  "cd " + dir.string() + " &&");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(std::filesystem::file_size(dir / "-x.mp4"), 0u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "-x.mp4.tmp"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sarnwalk

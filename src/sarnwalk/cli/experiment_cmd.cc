@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -44,15 +43,15 @@ std::string ConditionsText(const experiment::ExperimentResult& r) {
   return out;
 }
 
-// runs tools/plot_experiment.py (next to the build folder, or in the working directory) if Python
-// with matplotlib is there; says so if not.
+// runs sarnwalk's tools/plot_experiment.py (beside the build folder; never one in the working
+// directory) on `dir`, with no shell in between, if Python with matplotlib is there; says so if
+// not.
 void Plot(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
-  const fs::path script = io::FindProjectFile("tools/plot_experiment.py");
-  const char* python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = std::string(python) + " '" + script.string() + "' '" + dir.string() +
-                          "' > /dev/null 2>&1";
-  if (!script.empty() && std::system(cmd.c_str()) == 0) {
+  const fs::path script = io::FindShippedFile("tools/plot_experiment.py");
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (!script.empty() &&
+      io::RunProgramQuietly({python, script.string(), fs::absolute(dir).string()}) == 0) {
     std::cerr << "wrote " << (dir / "plot.png").string() << "\n";
   } else {
     std::cerr << "no plot: needs python3 with matplotlib (python3-matplotlib) and "

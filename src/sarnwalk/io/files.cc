@@ -1,14 +1,17 @@
 #include "sarnwalk/io/files.h"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
-
-#include <nlohmann/json.hpp>
 
 #include "sarnwalk/common/error.h"
 
@@ -19,7 +22,8 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   if (path.has_parent_path()) {
     std::filesystem::create_directories(path.parent_path(), ec);
     if (ec) {
-      throw UserError("cannot create directory '" + path.parent_path().string() + "': " + ec.message());
+      throw UserError("cannot create directory '" + path.parent_path().string() +
+                      "': " + ec.message());
     }
   }
   const std::filesystem::path tmp =
@@ -50,16 +54,54 @@ std::string ReadFile(const std::filesystem::path& path) {
   return buf.str();
 }
 
+namespace {
+
+// `relative` below the parent of the executable's folder; empty if that cannot be made.
+std::filesystem::path BesideExecutable(const std::filesystem::path& relative) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec || !relative.is_relative()) return {};
+  return exe.parent_path().parent_path() / relative;
+}
+
+}  // namespace
+
 std::filesystem::path FindProjectFile(const std::filesystem::path& path,
                                       std::filesystem::path* tried) {
   namespace fs = std::filesystem;
   if (fs::exists(path)) return path;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec || !path.is_relative()) return {};
-  const fs::path candidate = exe.parent_path().parent_path() / path;
+  const fs::path candidate = BesideExecutable(path);
+  if (candidate.empty()) return {};
   if (tried != nullptr) *tried = candidate;
   return fs::exists(candidate) ? candidate : fs::path();
+}
+
+std::filesystem::path FindShippedFile(const std::filesystem::path& relative) {
+  const std::filesystem::path candidate = BesideExecutable(relative);
+  return !candidate.empty() && std::filesystem::is_regular_file(candidate)
+             ? candidate
+             : std::filesystem::path();
+}
+
+int RunProgramQuietly(const std::vector<std::string>& argv) {
+  if (argv.empty()) return -1;
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string Table::ToCsv() const {

@@ -21,6 +21,17 @@ std::string ReadFile(const std::filesystem::path& path);
 std::filesystem::path FindProjectFile(const std::filesystem::path& path,
                                       std::filesystem::path* tried = nullptr);
 
+// a file that comes with sarnwalk and is run by it (tools/*.py): `relative` below the parent of the
+// executable's folder only, never in the working directory (a script there is not ours to run).
+// Empty if it is not there.
+std::filesystem::path FindShippedFile(const std::filesystem::path& relative);
+
+// runs the program argv[0] (looked up on PATH if it has no '/') with the arguments argv[1..]
+// directly, without a shell, so no argument is ever interpreted (quotes, ';', '$' are just
+// characters); standard input from /dev/null, its output discarded; waits for it. Returns its exit
+// code, or -1 if it could not be started or was ended by a signal.
+int RunProgramQuietly(const std::vector<std::string>& argv);
+
 // a table of numbers with named columns, rendered as CSV (header line, %.9g values).
 struct Table {
   std::vector<std::string> columns;

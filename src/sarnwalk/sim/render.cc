@@ -144,7 +144,11 @@ void WritePng(const std::filesystem::path& path, const std::vector<std::uint8_t>
 }
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, double fps)
-    : path_(path), temp_path_(path.string() + ".tmp"), width_(width), height_(height) {
+    // absolute, so that ffmpeg never reads a name such as "-x.mp4" as an option
+    : path_(path),
+      temp_path_(std::filesystem::absolute(path).string() + ".tmp"),
+      width_(width),
+      height_(height) {
   // a write to a dead ffmpeg must fail with EPIPE, not kill the process (process-wide setting)
   static std::once_flag once;
   std::call_once(once, [] { signal(SIGPIPE, SIG_IGN); });

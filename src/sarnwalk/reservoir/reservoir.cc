@@ -9,6 +9,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/rng.h"
+#include "sarnwalk/reservoir/kernels.h"
 
 namespace sarnwalk::reservoir {
 namespace {
@@ -113,6 +114,18 @@ Reservoir::Reservoir(const ReservoirParams& params, const ReservoirWeights& w) :
 void Reservoir::Finish() {
   const int n = params_.units;
   w_eff_ = params_.g * w_rec_;
+  csr_row_start_.assign(1, 0);
+  csr_cols_.clear();
+  csr_values_.clear();
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (w_eff_(i, j) != 0.0) {
+        csr_cols_.push_back(j);
+        csr_values_.push_back(w_eff_(i, j));
+      }
+    }
+    csr_row_start_.push_back(static_cast<std::int32_t>(csr_cols_.size()));
+  }
   leak_.resize(n);
   for (int i = 0; i < n; ++i) leak_(i) = params_.dt / tau_(i);
   x_.setZero(n);
@@ -123,31 +136,27 @@ void Reservoir::Finish() {
 
 const Eigen::VectorXd& Reservoir::Step(double u) {
   assert(params_.inputs == 1);
-  pre_.noalias() = w_eff_ * r_;
+  kernels::CsrMatVec(csr_row_start_.data(), csr_cols_.data(), csr_values_.data(), r_.data(),
+                     pre_.data(), params_.units);
   pre_.noalias() += w_in_.col(0) * u;
   pre_ += bias_;
-  x_.array() += leak_.array() * (pre_.array() - x_.array());
-  Activate();
+  LeakAndActivate();
   return r_;
 }
 
 const Eigen::VectorXd& Reservoir::Step(const Eigen::Ref<const Eigen::VectorXd>& u) {
   assert(u.size() == params_.inputs);
-  pre_.noalias() = w_eff_ * r_;
+  kernels::CsrMatVec(csr_row_start_.data(), csr_cols_.data(), csr_values_.data(), r_.data(),
+                     pre_.data(), params_.units);
   pre_.noalias() += w_in_ * u;
   pre_ += bias_;
-  x_.array() += leak_.array() * (pre_.array() - x_.array());
-  Activate();
+  LeakAndActivate();
   return r_;
 }
 
-void Reservoir::Activate() {
-  // r = tanh(v), v = a x + b, as sign(v) (1 - e) / (1 + e) with e = exp(-2 |v|) in (0, 1]:
-  // vectorized (Eigen's packet exp), odd-symmetric, no overflow; absolute error ~1e-16.
-  pre_.array() = a_.array() * x_.array() + b_.array();
-  r_.array() = (-2.0 * pre_.array().abs()).exp();
-  r_.array() = (1.0 - r_.array()) / (1.0 + r_.array());
-  r_.array() = (pre_.array() < 0.0).select(-r_.array(), r_.array());
+void Reservoir::LeakAndActivate() {
+  kernels::LeakyTanh(pre_.data(), leak_.data(), a_.data(), b_.data(), x_.data(), r_.data(),
+                     params_.units);
 }
 
 void Reservoir::Reset() {

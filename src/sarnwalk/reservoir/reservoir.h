@@ -21,10 +21,14 @@
 // benchmarks of benchmarks.h use it).
 //
 // One Step(u) maps (x(t), r(t), u(t)) to (x(t+1), r(t+1)) and returns r(t+1); nothing allocates.
+// g W^rec is kept in compressed sparse rows (only the about p_c N^2 non-zero weights), and the
+// recurrent sum of eq. 1 is taken over the non-zero j of row i in ascending j
+// (kernels::CsrMatVec), then the input term and B_i are added: the same bits on every x86-64 CPU.
 // Everything random comes from one Rng seeded with `seed`, drawn in a fixed order (W^in row-major,
 // then W^rec row-major with one uniform for the connection and one normal for each weight, then B),
 // so a seed gives the same reservoir on every platform.
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -126,12 +130,16 @@ class Reservoir {
 
  private:
   void Finish();
-  void Activate();  // r = tanh(a x + b) from x_ (uses pre_ as scratch)
+  void LeakAndActivate();  // x += leak (pre - x), r = tanh(a x + b) (kernels::LeakyTanh)
 
   ReservoirParams params_;
   Eigen::MatrixXd w_in_, w_rec_, w_eff_;  // (N x K), (N x N), g W^rec (N x N)
   Eigen::VectorXd bias_, a_, b_, tau_, leak_;
   Eigen::VectorXd x_, r_, pre_;  // state (N), state (N), scratch (N)
+  // g W^rec in compressed sparse rows: row i is values / cols [row_start[i], row_start[i + 1]).
+  std::vector<std::int32_t> csr_row_start_;  // (N + 1)
+  std::vector<std::int32_t> csr_cols_;       // column j of each non-zero (nnz)
+  std::vector<double> csr_values_;           // g W^rec_ij of each non-zero (nnz)
 };
 
 }  // namespace sarnwalk::reservoir

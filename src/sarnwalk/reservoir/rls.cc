@@ -1,10 +1,12 @@
 #include "sarnwalk/reservoir/rls.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <string>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/reservoir/kernels.h"
 
 namespace sarnwalk::reservoir {
 
@@ -14,10 +16,11 @@ RlsReadout::RlsReadout(int inputs, int outputs, const RlsParams& params) : param
     throw UserError("RLS readout outputs must be >= 1, got " + std::to_string(outputs));
   }
   Validate(params_, "rls.");
+  ld_ = kernels::PaddedRows(inputs);
   w_out_.resize(inputs, outputs);
-  p_.resize(inputs, inputs);
-  pr_.resize(inputs);
-  k_.resize(inputs);
+  p_.assign(static_cast<std::size_t>(ld_) * inputs, 0.0);
+  pr_.assign(ld_, 0.0);
+  g_.assign(ld_, 0.0);
   e_.resize(outputs);
   z_.resize(outputs);
   p_trace_max_ = params_.p_trace_limit * inputs / params_.delta;
@@ -25,15 +28,26 @@ RlsReadout::RlsReadout(int inputs, int outputs, const RlsParams& params) : param
 }
 
 void RlsReadout::Reset() {
+  const int n = inputs();
   w_out_.setZero();
-  p_.setIdentity();
-  p_ /= params_.delta;
-  pr_.setZero();
-  k_.setZero();
+  std::fill(p_.begin(), p_.end(), 0.0);
+  for (int i = 0; i < n; ++i) p_[static_cast<std::size_t>(i) * ld_ + i] = 1.0 / params_.delta;
+  std::fill(pr_.begin(), pr_.end(), 0.0);
+  std::fill(g_.begin(), g_.end(), 0.0);
   e_.setZero();
+  p_pending_ = false;
+  pending_scale_ = 1.0;
   updates_ = 0;
   status_ = RlsStatus::kOk;
   reason_ = "";
+}
+
+Eigen::MatrixXd RlsReadout::p_matrix() const {
+  const int n = inputs();
+  kernels::AlignedVector<double> p = p_;
+  if (p_pending_) kernels::SymRank1Downdate(p.data(), g_.data(), pending_scale_, n, ld_);
+  return Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(p.data(), n, n,
+                                                                     Eigen::OuterStride<>(ld_));
 }
 
 void RlsReadout::Fail(const char* reason) {
@@ -44,44 +58,46 @@ void RlsReadout::Fail(const char* reason) {
 const Eigen::VectorXd& RlsReadout::Update(const Eigen::Ref<const Eigen::VectorXd>& r,
                                           const Eigen::Ref<const Eigen::VectorXd>& target) {
   assert(r.size() == w_out_.rows() && target.size() == w_out_.cols());
-  e_.noalias() = w_out_.transpose() * r;
-  e_ -= target;
+  const int n = inputs(), m = outputs();
+  const double* rp = r.data();
+  for (int o = 0; o < m; ++o) e_(o) = kernels::Dot(w_out_.col(o).data(), rp, n) - target(o);
   if (status_ != RlsStatus::kOk) return e_;
-  if (!e_.allFinite()) {
-    Fail(r.allFinite() && target.allFinite() ? "a-priori error not finite"
-                                             : "features or target not finite");
+  if (!kernels::AllFinite(e_.data(), m)) {
+    Fail(kernels::AllFinite(rp, n) && target.allFinite() ? "a-priori error not finite"
+                                                         : "features or target not finite");
     return e_;
   }
   const double lambda = params_.forgetting;
-  pr_.noalias() = p_ * r;
-  const double denom = lambda + r.dot(pr_);
+  if (p_pending_) {  // the previous step's downdate of P, fused with P r
+    kernels::DowndateMatVec(p_.data(), g_.data(), pending_scale_, rp, pr_.data(), n, ld_);
+    p_pending_ = false;
+  } else {
+    kernels::SymMatVec(p_.data(), rp, pr_.data(), n, ld_);
+  }
+  const double denom = lambda + kernels::Dot(rp, pr_.data(), n);
   if (!std::isfinite(denom) || !(denom > 0.0)) {
     Fail("lambda + r^T P r not positive and finite: P lost positive definiteness");
     return e_;
   }
-  k_ = pr_ / denom;
-  w_out_.noalias() -= k_ * e_.transpose();
-  // P <- (P - k (P r)^T) / lambda, fused column by column; the division by lambda is skipped when
-  // it would lift trace(P) above the bound (trace of the new P computed first, O(N)).
-  const double new_trace = p_.trace() - k_.dot(pr_);
-  const double scale = lambda < 1.0 && new_trace <= lambda * p_trace_max_ ? 1.0 / lambda : 1.0;
-  const Eigen::Index n = p_.rows();
-  if (scale == 1.0) {
-    for (Eigen::Index j = 0; j < n; ++j) p_.col(j) -= pr_(j) * k_;
-  } else {
-    for (Eigen::Index j = 0; j < n; ++j) p_.col(j) = scale * (p_.col(j) - pr_(j) * k_);
-  }
+  // g = P r c, k = g c with c = 1 / sqrt(denom); W <- W - k e^T.
+  const double c = 1.0 / std::sqrt(denom);
+  kernels::GainAndWeights(pr_.data(), c, e_.data(), m, w_out_.data(), g_.data(), n);
+  // P <- (P - g g^T) / lambda; the division by lambda is skipped when it would lift trace(P)
+  // above the bound (trace of the new P computed first, O(N)). The downdate itself is applied
+  // with the next step's P r (or by p_matrix()).
+  const double new_trace = kernels::Trace(p_.data(), n, ld_) - kernels::Dot(g_.data(), g_.data(), n);
+  pending_scale_ = lambda < 1.0 && new_trace <= lambda * p_trace_max_ ? 1.0 / lambda : 1.0;
+  p_pending_ = true;
   ++updates_;
   if (updates_ % params_.resymmetrize_every == 0) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      for (Eigen::Index i = j + 1; i < n; ++i) p_(i, j) = p_(j, i) = 0.5 * (p_(i, j) + p_(j, i));
-    }
-    if (!p_.allFinite() || (p_.diagonal().array() <= 0.0).any()) {
+    bool diagonal_positive = true;
+    for (int i = 0; i < n; ++i) diagonal_positive &= p_[static_cast<std::size_t>(i) * ld_ + i] > 0.0;
+    if (!kernels::AllFinite(p_.data(), static_cast<int>(p_.size())) || !diagonal_positive) {
       Fail("P not finite or lost positive diagonal");
       return e_;
     }
   }
-  if (!w_out_.allFinite()) Fail("readout weights not finite");
+  if (!kernels::AllFinite(w_out_.data(), n * m)) Fail("readout weights not finite");
   return e_;
 }
 
@@ -104,15 +120,17 @@ void RlsReadout::SetState(const Eigen::MatrixXd& w_out, const Eigen::MatrixXd& p
                     std::to_string(w_out_.cols()) + ", got " + std::to_string(w_out.rows()) +
                     " x " + std::to_string(w_out.cols()));
   }
-  if (p.rows() != p_.rows() || p.cols() != p_.cols()) {
-    throw UserError("RLS P must be " + std::to_string(p_.rows()) + " x " +
-                    std::to_string(p_.cols()) + ", got " + std::to_string(p.rows()) + " x " +
-                    std::to_string(p.cols()));
+  const int n = inputs();
+  if (p.rows() != n || p.cols() != n) {
+    throw UserError("RLS P must be " + std::to_string(n) + " x " + std::to_string(n) + ", got " +
+                    std::to_string(p.rows()) + " x " + std::to_string(p.cols()));
   }
   if (!w_out.allFinite() || !p.allFinite()) throw UserError("RLS w_out and P must be finite");
   if (updates < 0) throw UserError("RLS update count must be >= 0");
   w_out_ = w_out;
-  p_ = p;
+  Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>>(p_.data(), n, n, Eigen::OuterStride<>(ld_)) =
+      0.5 * (p + p.transpose());
+  p_pending_ = false;
   updates_ = updates;
   status_ = RlsStatus::kOk;
   reason_ = "";

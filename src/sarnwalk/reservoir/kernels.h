@@ -13,7 +13,8 @@
 //
 // tanh(v) = sign(v) (1 - e) / (1 + e) with e = exp(-2 |v|) in [e^-40, 1] (|v| >= 20 gives +-1):
 // exp by range reduction to [-ln 2 / 2, ln 2 / 2] and its Taylor series to degree 13, absolute
-// error of tanh below 3e-16 (checked against std::tanh in kernels_test.cc).
+// error of tanh below 4.5e-16, 4 ulp of 1 (checked against std::tanh in kernels_test.cc; std::exp
+// in the same formula gives 2 ulp).
 //
 // SymRank1Downdate keeps a symmetric P exactly symmetric (g_i g_j == g_j g_i in IEEE arithmetic),
 // so P r needs no re-symmetrization and the RLS readout (rls.h) updates P with one rank-1 term.

@@ -119,3 +119,7 @@ foreach(b ${_benches})
     target_link_libraries(${_name} PRIVATE sarnwalk_experiment benchmark::benchmark)
   endif()
 endforeach()
+
+# Peer comparison with ReservoirPy: bench/peers/run.sh (bench/peers/README.md).
+add_executable(sarnwalk_rls_loop ${CMAKE_SOURCE_DIR}/bench/peers/sarnwalk_rls_loop.cc)
+target_link_libraries(sarnwalk_rls_loop PRIVATE sarnwalk_reservoir)

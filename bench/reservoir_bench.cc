@@ -21,7 +21,8 @@ using namespace sarnwalk::reservoir;
 class PinSimd {
  public:
   explicit PinSimd(benchmark::State& state) : previous_(kernels::ActiveSimd()) {
-    const auto level = state.range(1) == 0 ? kernels::SimdLevel::kBaseline : kernels::SimdLevel::kAvx2;
+    const auto level =
+        state.range(1) == 0 ? kernels::SimdLevel::kBaseline : kernels::SimdLevel::kAvx2;
     state.SetLabel(kernels::SimdName(kernels::ForceSimd(level)));
   }
   ~PinSimd() { kernels::ForceSimd(previous_); }

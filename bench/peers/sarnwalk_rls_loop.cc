@@ -28,7 +28,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: sarnwalk_rls_loop [units >= 1] [steps >= 1000] [repeats >= 1]\n");
     return 2;
   }
-  if (argc > 4 && std::strcmp(argv[4], "baseline") == 0) kernels::ForceSimd(kernels::SimdLevel::kBaseline);
+  if (argc > 4 && std::strcmp(argv[4], "baseline") == 0) {
+    kernels::ForceSimd(kernels::SimdLevel::kBaseline);
+  }
   SarnParams params;
   params.reservoir.units = units;
   params.reservoir.spectral_radius = 0.95;
@@ -46,12 +48,13 @@ int main(int argc, char** argv) {
       const Eigen::VectorXd& e = sarn.Train(u, d);
       if (t >= steps - 1000) sq += e.squaredNorm() / 3.0;
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    best = std::min(best, s);
+    const std::chrono::duration<double> s = std::chrono::steady_clock::now() - start;
+    best = std::min(best, s.count());
     mse = sq / 1000.0;
   }
-  std::printf("{\"impl\": \"sarnwalk (%s kernels)\", \"units\": %d, \"steps\": %d, \"seconds\": %.9g, "
-              "\"ns_per_step\": %.6g, \"mse_last_1000\": %.6g}\n",
-              kernels::SimdName(kernels::ActiveSimd()), units, steps, best, 1e9 * best / steps, mse);
+  std::printf(
+      "{\"impl\": \"sarnwalk (%s kernels)\", \"units\": %d, \"steps\": %d, "
+      "\"seconds\": %.9g, \"ns_per_step\": %.6g, \"mse_last_1000\": %.6g}\n",
+      kernels::SimdName(kernels::ActiveSimd()), units, steps, best, 1e9 * best / steps, mse);
   return 0;
 }

@@ -68,7 +68,9 @@ TEST(KernelsTest, TanhMatchesStdTanh) {
   Rng rng(4);
   const int n = 100003;
   std::vector<double> v(n), zero(n, 0.0), one(n, 1.0), a(n, 1.0), b(n, 0.0), x(n, 0.0), r(n);
-  for (int i = 0; i < n; ++i) v[i] = i < 100000 ? rng.Uniform(-25.0, 25.0) : rng.Uniform(-1e-3, 1e-3);
+  for (int i = 0; i < n; ++i) {
+    v[i] = i < 100000 ? rng.Uniform(-25.0, 25.0) : rng.Uniform(-1e-3, 1e-3);
+  }
   v[0] = 0.0;
   v[1] = -0.0;
   v[2] = 1e300;
@@ -217,7 +219,8 @@ TEST(KernelsTest, Avx2GivesTheBaselineBitsExactly) {
 TEST(KernelsTest, DotAndTraceUseFourPartialSums) {
   const double a[6] = {1e16, 1.0, -1e16, 1.0, 1.0, 3.0};
   const double ones[6] = {1, 1, 1, 1, 1, 1};
-  // n = 6: s_0 = a_0 + a_4 + a_5 (tail), s_1 = a_1, s_2 = a_2, s_3 = a_3, summed (s0 + s1) + (s2 + s3)
+  // n = 6: s_0 = a_0 + a_4 + a_5 (tail), s_1 = a_1, s_2 = a_2, s_3 = a_3,
+  // summed (s0 + s1) + (s2 + s3)
   const double s0 = (1e16 + 1.0) + 3.0, s1 = 1.0, s2 = -1e16, s3 = 1.0;
   EXPECT_EQ(kernels::Dot(a, ones, 6), (s0 + s1) + (s2 + s3));
   EXPECT_TRUE(kernels::AllFinite(a, 6));

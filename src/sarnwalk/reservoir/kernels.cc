@@ -210,7 +210,8 @@ SARNWALK_INLINE double ExpNonPositive(double t) {
   p = p * q + 0.5;
   p = p * q + 1.0;
   p = p * q + 1.0;
-  const std::uint64_t k = std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(kShift);
+  const std::uint64_t k =
+      std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(kShift);
   return p * std::bit_cast<double>((k + 1023) << 52);  // k in [-58, 0]: a normal 2^k
 }
 

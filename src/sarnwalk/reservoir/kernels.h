@@ -3,7 +3,8 @@
 // arrays, each with a fixed order of floating-point operations:
 //
 //   Dot(a, b)               = (s_0 + s_1) + (s_2 + s_3),  s_l = sum_{i = l mod 4} a_i b_i
-//                             (four partial sums, each in ascending i; the n mod 4 tail goes to s_0)
+//                             (four partial sums, each in ascending i; the n mod 4 tail goes
+//                             to s_0)
 //   Trace(P)                = the same four-way sum of the diagonal P_ii
 //   SymMatVec(P, r)_i       = sum_j P_ij r_j, summed in ascending j (P symmetric, N x N)
 //   SymRank1Downdate(P, g)  : P_ij <- s (P_ij - g_i g_j), or P_ij - g_i g_j when s = 1

@@ -85,13 +85,16 @@ const Eigen::VectorXd& RlsReadout::Update(const Eigen::Ref<const Eigen::VectorXd
   // P <- (P - g g^T) / lambda; the division by lambda is skipped when it would lift trace(P)
   // above the bound (trace of the new P computed first, O(N)). The downdate itself is applied
   // with the next step's P r (or by p_matrix()).
-  const double new_trace = kernels::Trace(p_.data(), n, ld_) - kernels::Dot(g_.data(), g_.data(), n);
+  const double new_trace =
+      kernels::Trace(p_.data(), n, ld_) - kernels::Dot(g_.data(), g_.data(), n);
   pending_scale_ = lambda < 1.0 && new_trace <= lambda * p_trace_max_ ? 1.0 / lambda : 1.0;
   p_pending_ = true;
   ++updates_;
   if (updates_ % params_.resymmetrize_every == 0) {
     bool diagonal_positive = true;
-    for (int i = 0; i < n; ++i) diagonal_positive &= p_[static_cast<std::size_t>(i) * ld_ + i] > 0.0;
+    for (int i = 0; i < n; ++i) {
+      diagonal_positive &= p_[static_cast<std::size_t>(i) * ld_ + i] > 0.0;
+    }
     if (!kernels::AllFinite(p_.data(), static_cast<int>(p_.size())) || !diagonal_positive) {
       Fail("P not finite or lost positive diagonal");
       return e_;

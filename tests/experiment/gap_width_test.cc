@@ -16,6 +16,7 @@ TEST(WideGap, OnlyTheForwardModelsCrossIt) {
       {.course = "gap", .course_params = {"width=0.24", "width2=0"}, .duration = 90.0}, 5);
   EXPECT_GE(n.sarn, 3);  // measured: 4 of 5 (33-64 s)
   EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the edge
+  EXPECT_EQ(n.sarn_falls, 0);
 }
 
 }  // namespace

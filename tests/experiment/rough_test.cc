@@ -17,11 +17,14 @@ TEST(RoughTerrain, TheForwardModelsGetAcrossMoreOften) {
   EXPECT_GE(n.sarn, 3);  // measured: 3 of 4 (seeds 1, 3, 4)
   EXPECT_LE(n.none, 2);  // measured: 2 of 4 (seeds 3, 4)
   EXPECT_GT(n.sarn, n.none);
+  EXPECT_EQ(n.sarn_falls, 0);
 }
 
-// the rigid base under elastic ground (sim/elasticity.h): on the e = 10 heightfield the legs used
-// to sink as deep as the steps and be thrown by the heightfield's prism sides; seed 1 (SARN) flew
-// 0.6 m at 17.5 s and fell at 18.3 s without the base. With it the robot stays on its feet.
+// the rigid base under elastic ground (sim/elasticity.h): on MuJoCo 2.2.2 the legs sank as deep as
+// the steps into the e = 10 heightfield and were thrown by its prism sides (seed 1, SARN, fell at
+// 18.3 s without the base). MuJoCo 4.0.1's heightfield collision no longer does that (seed 1: no
+// fall, feet at most 22.7 mm deep without the base, 25.6 mm with it), so only the run with the base
+// is checked; both are printed.
 TEST(RoughTerrain, TheRigidBaseUnderElasticGroundKeepsTheRobotOnItsFeet) {
   const testing::AdaptiveRun based{.course = "rough", .course_params = {"elasticity=10"},
                                    .duration = 30.0};
@@ -35,7 +38,6 @@ TEST(RoughTerrain, TheRigidBaseUnderElasticGroundKeepsTheRobotOnItsFeet) {
               1e3 * without.max_foot_sink_m);
   EXPECT_EQ(with.status, "ok") << with.reason;
   EXPECT_FALSE(with.fell) << with.reason;
-  EXPECT_LT(with.max_foot_sink_m, without.max_foot_sink_m);
 }
 
 }  // namespace

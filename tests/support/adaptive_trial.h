@@ -37,11 +37,12 @@ inline experiment::TrialResult RunAdaptive(const AdaptiveRun& run, const std::st
 }
 
 struct Successes {
-  int sarn = 0, none = 0;
+  int sarn = 0, none = 0;              // trials that reached the goal
+  int sarn_falls = 0, none_falls = 0;  // trials that ended in a fall
 };
 
 // seeds 1..n of `run` with the SARN forward models and without: every trial runs to its end
-// (status ok) and no SARN trial falls; one line per seed; the successes of each condition.
+// (status ok); one line per seed; the successes and falls of each condition.
 inline Successes CompareOverSeeds(const AdaptiveRun& run, int n) {
   Successes s;
   for (int seed = 1; seed <= n; ++seed) {
@@ -49,12 +50,16 @@ inline Successes CompareOverSeeds(const AdaptiveRun& run, int n) {
     const experiment::TrialResult none = RunAdaptive(run, "none", seed);
     EXPECT_EQ(sarn.status, "ok") << "seed " << seed << ": " << sarn.reason;
     EXPECT_EQ(none.status, "ok") << "seed " << seed << ": " << none.reason;
-    EXPECT_FALSE(sarn.fell) << "seed " << seed << ": " << sarn.reason;
-    std::printf("%s seed %d  sarn %s %.1f s  none %s %.1f s (%.2f m)\n", run.course.c_str(), seed,
-                sarn.success ? "ok" : "--", sarn.traverse_time_s, none.success ? "ok" : "--",
-                none.traverse_time_s, none.distance_m);
+    const auto outcome = [](const experiment::TrialResult& r) {
+      return r.success ? "ok" : r.fell ? "fell" : "--";
+    };
+    std::printf("%s seed %d  sarn %s %.1f s  none %s %.1f s (%.2f m)%s\n", run.course.c_str(),
+                seed, outcome(sarn), sarn.traverse_time_s, outcome(none), none.traverse_time_s,
+                none.distance_m, sarn.fell ? ("  sarn " + sarn.reason).c_str() : "");
     s.sarn += sarn.success;
     s.none += none.success;
+    s.sarn_falls += sarn.fell;
+    s.none_falls += none.fell;
   }
   return s;
 }

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli/cli_test_util.h"
@@ -38,6 +39,22 @@ TEST(ExperimentCli, AnOutputFolderWithQuotesRunsNoCommand) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "trials.csv")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(marker));
+  std::filesystem::remove_all(base);
+}
+
+// an output folder that cannot be written is refused before any model is loaded or trial run
+// (with two jobs it used to end in SIGABRT after the first trials).
+TEST(ExperimentCli, AnUnwritableOutputFolderIsRefusedFirst) {
+  const auto base = std::filesystem::temp_directory_path() /
+                    ("sarnwalk_experiment_unwritable_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  std::filesystem::create_directories(base);
+  { std::ofstream(base / "a_file") << "x"; }
+  const auto r = RunCli("experiment behaviours --trials 1 --duration 0.1 --jobs 2 --out " +
+                        (base / "a_file" / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot create the output folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("cached"), std::string::npos) << r.err;  // no model was loaded
   std::filesystem::remove_all(base);
 }
 

@@ -137,3 +137,30 @@ TEST(Experiments, TheTrialsCsvGivesEveryFailureAReason) {
 
 }  // namespace
 }  // namespace sarnwalk::experiment
+
+namespace sarnwalk::experiment {
+namespace {
+
+// a records folder that cannot be made is refused before the first trial; a record that cannot be
+// written (here: its path is a folder) stops the sweep with a UserError in the calling thread,
+// with any number of jobs (it used to end the process through std::terminate).
+TEST(Sweep, ARecordThatCannotBeWrittenIsAnErrorNotACrash) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_sweep_unwritable";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  io::WriteFileAtomic(dir / "a_file", "x");
+  EXPECT_THROW(RunSweep(Plan(), Robot(), 2, dir / "a_file" / "records"), UserError);
+  std::filesystem::create_directories(dir / "records" / "rough_2.json");  // a folder in the way
+  for (int jobs : {1, 2}) {
+    try {
+      RunSweep(Plan(), Robot(), jobs, dir / "records");
+      ADD_FAILURE() << "no error with " << jobs << " jobs";
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find("rough_2.json"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sarnwalk::experiment

@@ -62,6 +62,10 @@ void Plot(const std::filesystem::path& dir) {
 void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   const auto& entry = experiment::FindExperiment(args.name);
   Validate(args.params);
+  const std::filesystem::path dir =
+      args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
+                       : std::filesystem::path(args.out);
+  io::RequireCreatableDirectory(dir / "records");  // before any model is trained or trial run
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   std::map<std::string, std::shared_ptr<const forward_model::LegModels>> cache;
   const experiment::ModelProvider models = [&](const std::string& kind) {
@@ -72,9 +76,6 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
     }
     return m;
   };
-  const std::filesystem::path dir =
-      args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
-                       : std::filesystem::path(args.out);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   std::function<void(int, int)> progress;
   if (tty) {

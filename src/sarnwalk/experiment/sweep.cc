@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -47,6 +48,7 @@ int EffectiveJobs(int jobs) {
 std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
                                   int jobs, const std::filesystem::path& records,
                                   const std::function<void(int, int)>& progress) {
+  if (!records.empty()) io::RequireWritableDirectory(records);
   std::vector<SweepRecord> out(trials.size());
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
@@ -61,7 +63,11 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
     }
   }
 
-  auto work = [&] {
+  // a record that cannot be written stops the sweep: the first such error is kept, the workers
+  // take no further trial, and it is raised in the calling thread once they have all stopped
+  std::exception_ptr write_error;
+  std::mutex error_mutex;
+  auto run_trials = [&] {
     for (size_t i = next++; i < trials.size(); i = next++) {
       const SweepTrial& t = trials[i];
       SweepRecord& rec = out[i];
@@ -99,11 +105,21 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
       }
     }
   };
+  auto work = [&] {
+    try {
+      run_trials();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!write_error) write_error = std::current_exception();
+      next = trials.size();
+    }
+  };
   const int n = std::min(EffectiveJobs(jobs), std::max(1, total));
   std::vector<std::thread> threads;
   for (int k = 1; k < n; ++k) threads.emplace_back(work);
   work();
   for (auto& th : threads) th.join();
+  if (write_error) std::rethrow_exception(write_error);
   return out;
 }
 

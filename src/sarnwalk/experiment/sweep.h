@@ -6,6 +6,9 @@
 //     trial.h SummaryJson, plus the id and its labels);
 //   - a failed trial (bad parameters, instability, fall) is recorded with its status and reason,
 //     never re-raised; the other trials go on;
+//   - a record that cannot be written is an error of the sweep, not of the trial: the records
+//     folder is checked before the first trial, and a later write failure stops the workers and is
+//     raised (UserError) in the calling thread;
 //   - a rerun with the same records folder skips the trials whose record exists and was made with
 //     the same parameters.
 #include <filesystem>

@@ -46,6 +46,38 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   }
 }
 
+void RequireWritableDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw UserError("cannot create the output folder '" + dir.string() +
+                    "': " + (ec ? ec.message() : std::string("not a folder")));
+  }
+  const std::filesystem::path probe = dir / (".write-probe." + std::to_string(::getpid()));
+  {
+    std::ofstream out(probe, std::ios::binary);
+    out << "probe";
+    if (!out) throw UserError("cannot write in the output folder '" + dir.string() + "'");
+  }
+  std::filesystem::remove(probe, ec);
+}
+
+void RequireCreatableDirectory(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path existing = fs::absolute(dir, ec);
+  if (ec) throw UserError("output folder '" + dir.string() + "': " + ec.message());
+  while (!fs::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec)) {
+    throw UserError("cannot create the output folder '" + dir.string() + "': '" +
+                    existing.string() + "' is not a folder");
+  }
+  if (::access(existing.c_str(), W_OK) != 0) {
+    throw UserError("cannot create the output folder '" + dir.string() + "': '" +
+                    existing.string() + "' is not writable");
+  }
+}
+
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError("cannot read file '" + path.string() + "'");

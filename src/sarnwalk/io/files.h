@@ -12,6 +12,16 @@ namespace sarnwalk::io {
 // directories; throws UserError if the location cannot be written.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
 
+// creates the folder `dir` if needed and checks that a file can be written in it (a probe file,
+// written and removed); throws UserError naming the folder and the reason if not. For checking an
+// output folder before any work starts.
+void RequireWritableDirectory(const std::filesystem::path& dir);
+
+// checks, writing nothing, that the folder `dir` exists and is writable or can be created: its
+// nearest existing ancestor must be a writable folder. Throws UserError naming the path and the
+// reason if not. For refusing an output folder before any input is acted on.
+void RequireCreatableDirectory(const std::filesystem::path& dir);
+
 // reads a whole file; throws UserError naming the path if it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 

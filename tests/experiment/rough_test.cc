@@ -20,11 +20,12 @@ TEST(RoughTerrain, TheForwardModelsGetAcrossMoreOften) {
   EXPECT_EQ(n.sarn_falls, 0);
 }
 
-// the rigid base under elastic ground (sim/elasticity.h): on MuJoCo 2.2.2 the legs sank as deep as
-// the steps into the e = 10 heightfield and were thrown by its prism sides (seed 1, SARN, fell at
-// 18.3 s without the base). MuJoCo 4.0.1's heightfield collision no longer does that (seed 1: no
-// fall, feet at most 22.7 mm deep without the base, 25.6 mm with it), so only the run with the base
-// is checked; both are printed.
+// the rigid base under elastic ground (sim/elasticity.h): without it the legs sink as deep as the
+// steps into the e = 10 heightfield and are thrown by its prism sides. Over 20 trials at e = 10
+// (experiment elastic-terrain --param layer=0, MuJoCo 4.0.1) the adaptive neuron falls in 13 and
+// SARN in 5 without the base, 4 and 0 with it. Seed 1 here fell at 18.3 s without the base on
+// MuJoCo 2.2.2, but on 4.0.1 it does not fall in these 30 s either way (feet at most 22.7 mm deep
+// without the base, 25.6 mm with it), so only the run with the base is checked; both are printed.
 TEST(RoughTerrain, TheRigidBaseUnderElasticGroundKeepsTheRobotOnItsFeet) {
   const testing::AdaptiveRun based{.course = "rough", .course_params = {"elasticity=10"},
                                    .duration = 30.0};

@@ -140,18 +140,15 @@ void BM_ClosedLoopVsBareMujoco(benchmark::State& state, const std::string& cours
   }
 }
 
-BENCHMARK_CAPTURE(BM_ClosedLoopVsBareMujoco, flat, std::string("flat"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_ClosedLoopVsBareMujoco, rough, std::string("rough"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_ClosedLoopVsBareMujoco, obstacle, std::string("obstacle"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_ClosedLoopVsBareMujoco, stairs, std::string("stairs"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+const bool registered = [] {
+  for (const char* course : {"flat", "rough", "obstacle", "stairs"}) {
+    benchmark::RegisterBenchmark(("BM_ClosedLoopVsBareMujoco/" + std::string(course)).c_str(),
+                                 BM_ClosedLoopVsBareMujoco, std::string(course))
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace sarnwalk

@@ -97,6 +97,21 @@ TEST(ExperimentCli, ParamSetsACourseParameterButNotOneThatDefinesAConditionAndCh
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
+// train: the forward model of a config file is used unless --forward-model is given; --set last.
+TEST(TrainCli, TheConfigFileIsUsedAndTheOptionGivenBeatsIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_train_cli_config";
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "c.toml") << "forward_model = \"adaptive-neuron\"\n"; }
+  const std::string config = " --show-config --config " + (dir / "c.toml").string();
+  const std::string an = "forward_model = \"adaptive-neuron\"", sarn = "forward_model = \"sarn\"";
+  EXPECT_NE(RunCli("train" + config).out.find(an), std::string::npos);
+  EXPECT_NE(RunCli("train --forward-model sarn" + config).out.find(sarn), std::string::npos);
+  EXPECT_NE(RunCli("train --forward-model sarn --set forward_model=adaptive-neuron" + config)
+                .out.find(an),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_train_cli_never";
   std::filesystem::remove_all(dir);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_test_util.h"
@@ -101,6 +102,39 @@ TEST(RunCli, SnapshotsAtChosenTimes) {
     pngs += e.path().extension() == ".png";
   EXPECT_EQ(pngs, 2);
   std::filesystem::remove_all(dir);
+}
+
+// a parameter given by --set or --config is used, whatever the options' defaults; precedence:
+// defaults < --config < the options given < --set. A --set before the course is not the course.
+TEST(RunCli, SetAndConfigAreUsedAndComeAfterTheOptionsGiven) {
+  const auto sim_time = [](const testing::CliResult& r) {
+    return nlohmann::json::parse(r.out).value("sim_time_s", 0.0);
+  };
+  auto r = RunCli("run flat --set duration=2 --set gait=wave --set seed=7");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.value("sim_time_s", 0.0), 2.0, 0.04);  // it ran 20 s of tetrapod with seed 1
+  EXPECT_EQ(j.value("gait", ""), "wave");
+  EXPECT_EQ(j.value("seed", 0), 7);
+
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_config";
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "c.toml") << "duration = 2.0\ngait = \"wave\"\nseed = 7\n"; }
+  r = RunCli("run flat --config " + (dir / "c.toml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.value("sim_time_s", 0.0), 2.0, 0.04);
+  EXPECT_EQ(j.value("gait", ""), "wave");
+  EXPECT_EQ(j.value("seed", 0), 7);
+  r = RunCli("run flat --config " + (dir / "c.toml").string() + " --duration 1");
+  EXPECT_NEAR(sim_time(r), 1.0, 0.04) << r.err;  // the option given beats the file
+  r = RunCli("run flat --duration 1 --set duration=0.5");
+  EXPECT_NEAR(sim_time(r), 0.5, 0.04) << r.err;  // --set beats the option
+  std::filesystem::remove_all(dir);
+
+  r = RunCli("run --set sim.substeps=8 flat --duration 0.5");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(sim_time(r), 0.5, 0.04);
 }
 
 // a video name that starts with '-' is a file name for ffmpeg, not an option.

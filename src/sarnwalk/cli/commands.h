@@ -16,12 +16,20 @@ struct Context {
 };
 
 // options shared by commands that take a configuration: --config FILE and --set key=value.
+// Precedence, lowest first: the built-in defaults, --config, the command's own options that stand
+// for a parameter (e.g. `run --seed 7` for seed=7; only when given), --set in the order given.
 struct ConfigArgs {
   std::string file;                // TOML config file ("" = built-in defaults)
   std::vector<std::string> sets;   // "section.key=value" overrides, applied in order
   bool show = false;               // print the effective configuration and stop
+  // the options that stand for a parameter key, with that key
+  std::vector<std::pair<const CLI::Option*, std::string>> shorthands;
 };
 void AddConfigOptions(CLI::App* sub, ConfigArgs& args);
+// registers `option` as standing for the parameter `key`; returns it.
+CLI::Option* Shorthand(ConfigArgs& args, CLI::Option* option, const std::string& key);
+// "key=value" for each shorthand option that was given, then the --set overrides.
+std::vector<std::string> EffectiveSets(const ConfigArgs& args);
 
 // prints `text` to stdout, or writes it atomically to `out` (and says where on stderr).
 void Emit(const std::string& text, const std::string& out);

@@ -128,10 +128,12 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--set", args->params.sets,
                   "override one trial parameter of every trial: section.key=value (repeatable), "
                   "e.g. reflex.rule=manoonpong2013")
+      ->allow_extra_args(false)
       ->take_all();
   sub->add_option("--param", args->params.course_params,
                   "course parameter of every trial: name=value (repeatable, as `run --param`; "
                   "not one the experiment varies, e.g. friction=2)")
+      ->allow_extra_args(false)
       ->take_all();
   sub->callback([args, &ctx] { RunExperimentCmd(*args, ctx); });
 }

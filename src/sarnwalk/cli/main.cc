@@ -11,10 +11,27 @@ namespace sarnwalk::cli {
 
 void AddConfigOptions(CLI::App* sub, ConfigArgs& args) {
   sub->add_option("--config", args.file, "TOML config file (default: built-in defaults)");
-  sub->add_option("--set", args.sets, "override one parameter: section.key=value (repeatable)")
+  sub->add_option("--set", args.sets,
+                  "override one parameter: section.key=value (repeatable; after --config and the "
+                  "options)")
+      ->allow_extra_args(false)
       ->take_all();
   sub->add_flag("--show-config", args.show,
                 "print every parameter (after --config and --set) as TOML and stop");
+}
+
+CLI::Option* Shorthand(ConfigArgs& args, CLI::Option* option, const std::string& key) {
+  args.shorthands.emplace_back(option, key);
+  return option;
+}
+
+std::vector<std::string> EffectiveSets(const ConfigArgs& args) {
+  std::vector<std::string> sets;
+  for (const auto& [option, key] : args.shorthands) {
+    if (option->count() > 0) sets.push_back(key + "=" + option->as<std::string>());
+  }
+  sets.insert(sets.end(), args.sets.begin(), args.sets.end());
+  return sets;
 }
 
 void Emit(const std::string& text, const std::string& out) {

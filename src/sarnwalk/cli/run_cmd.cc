@@ -55,15 +55,10 @@ std::string SummaryText(const std::string& json_text) {
 
 void Run(const RunArgs& args, Context& ctx) {
   experiment::TrialParams p = experiment::TrialDefaultsFor(args.course);
-  io::Configure(p, args.config.file, args.config.sets);
+  io::Configure(p, args.config.file, EffectiveSets(args.config));
   if (ShowConfig(args.config, p)) return;
   p.course = args.course;
   p.course_params = args.params;
-  p.controller = args.controller;
-  p.gait = args.gait;
-  p.forward_model = args.forward_model;
-  p.duration = args.duration;
-  p.seed = args.seed;
   p.record_series = !args.out.empty();
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   if (p.controller == "adaptive" && p.forward_model != "none") {
@@ -124,16 +119,30 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
   sub->add_option("course", args->course,
                   "course: " + sim::CourseNames() + " (parameters: sarnwalk courses)")
       ->required();
-  sub->add_option("--controller", args->controller, "controller: " + control::ControllerNames())
-      ->capture_default_str();
-  sub->add_option("--gait", args->gait,
-                  "gait: " + neural::GaitNames() +
-                      " (default: the course's: gap caterpillar, rough tetrapod, obstacle and "
-                      "stairs wave, flat tetrapod)");
-  sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
-      ->capture_default_str();
-  sub->add_option("--param", args->params, "course parameter name=value (repeatable)")->take_all();
-  sub->add_option("--seed", args->seed, "seed of the random terrain")->capture_default_str();
+  Shorthand(
+      args->config,
+      sub->add_option("--controller", args->controller, "controller: " + control::ControllerNames())
+          ->capture_default_str(),
+      "controller");
+  Shorthand(
+      args->config,
+      sub->add_option("--gait", args->gait,
+                      "gait: " + neural::GaitNames() +
+                          " (default: the course's: gap caterpillar, rough tetrapod, obstacle and "
+                          "stairs wave, flat tetrapod)"),
+      "gait");
+  Shorthand(
+      args->config,
+      sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
+          ->capture_default_str(),
+      "duration");
+  sub->add_option("--param", args->params, "course parameter name=value (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
+  Shorthand(
+      args->config,
+      sub->add_option("--seed", args->seed, "seed of the random terrain")->capture_default_str(),
+      "seed");
   sub->add_option("--out", args->out,
                   "folder for series.csv (sensors and motor commands per tick) and summary.json");
   sub->add_option("--format", args->format, "summary format on standard output")
@@ -154,10 +163,13 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--model", args->model,
                   "trained forward models (sarnwalk train); default: the cached default training "
                   "run, trained first if there is none");
-  sub->add_option("--forward-model", args->forward_model,
-                  "forward model of the adaptive controller; none = the control condition")
-      ->check(CLI::IsMember({"sarn", "adaptive-neuron", "none"}))
-      ->capture_default_str();
+  Shorthand(
+      args->config,
+      sub->add_option("--forward-model", args->forward_model,
+                      "forward model of the adaptive controller; none = the control condition")
+          ->check(CLI::IsMember({"sarn", "adaptive-neuron", "none"}))
+          ->capture_default_str(),
+      "forward_model");
   AddConfigOptions(sub, args->config);
   sub->callback([args, &ctx] { Run(*args, ctx); });
 }

@@ -27,8 +27,7 @@ struct TrainArgs {
 
 void Train(const TrainArgs& args, Context& ctx) {
   experiment::TrainingParams p;
-  p.forward_model = args.forward_model;
-  io::Configure(p, args.config.file, args.config.sets);
+  io::Configure(p, args.config.file, EffectiveSets(args.config));
   if (ShowConfig(args.config, p)) return;
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -61,11 +60,15 @@ void Train(const TrainArgs& args, Context& ctx) {
   j["legs"] = legs;
   j["params"] = io::ToJson(Flatten(p));
   const std::filesystem::path dir(args.out);
-  if (r.status == "ok") io::WriteFileAtomic(dir / "forward_models.txt", SerializeLegModels(r.models));
+  std::string wrote;
+  if (r.status == "ok") {
+    io::WriteFileAtomic(dir / "forward_models.txt", SerializeLegModels(r.models));
+    wrote = (dir / "forward_models.txt").string() + ", ";
+  }
   io::WriteFileAtomic(dir / "training.csv", r.series.ToCsv());
   io::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
-  std::cerr << "wrote " << (dir / "forward_models.txt").string() << ", "
-            << (dir / "training.csv").string() << ", " << (dir / "summary.json").string() << "\n";
+  std::cerr << "wrote " << wrote << (dir / "training.csv").string() << ", "
+            << (dir / "summary.json").string() << "\n";
   std::cout << j.dump(2) << "\n";
   ctx.exit_code = r.status == "ok" ? 0 : 1;
 }
@@ -79,9 +82,11 @@ void AddTrainCommand(CLI::App& app, Context& ctx) {
       "train the six forward models on flat ground (wave, tetrapod, caterpillar, 2500 ticks each, "
       "3 cycles); writes forward_models.txt, training.csv and summary.json");
   sub->add_option("--out", args->out, "output folder")->capture_default_str();
-  sub->add_option("--forward-model", args->forward_model, "forward model to train")
-      ->check(CLI::IsMember({"sarn", "adaptive-neuron"}))
-      ->capture_default_str();
+  Shorthand(args->config,
+            sub->add_option("--forward-model", args->forward_model, "forward model to train")
+                ->check(CLI::IsMember({"sarn", "adaptive-neuron"}))
+                ->capture_default_str(),
+            "forward_model");
   sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
   AddConfigOptions(sub, args->config);
   sub->callback([args, &ctx] { Train(*args, ctx); });

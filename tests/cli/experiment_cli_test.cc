@@ -42,6 +42,21 @@ TEST(ExperimentCli, AnOutputFolderWithQuotesRunsNoCommand) {
   std::filesystem::remove_all(base);
 }
 
+// an experiment in which a trial became unstable exits 3 and lists the trials; the tables are
+// written all the same.
+TEST(ExperimentCli, UnstableTrialsMakeANonZeroExitAndAreListed) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("sarnwalk_experiment_unstable_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto r = RunCli("experiment behaviours --trials 1 --duration 0.2 --no-plot --out " +
+                        dir.string() + " --set sim.max_velocity=1");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("14 of 14 trials did not run to their end"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("flat_sarn_1: unstable: velocity blow-up"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "trials.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 // an output folder that cannot be written is refused before any model is loaded or trial run
 // (with two jobs it used to end in SIGABRT after the first trials).
 TEST(ExperimentCli, AnUnwritableOutputFolderIsRefusedFirst) {

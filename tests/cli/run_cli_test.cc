@@ -137,6 +137,28 @@ TEST(RunCli, SetAndConfigAreUsedAndComeAfterTheOptionsGiven) {
   EXPECT_NEAR(sim_time(r), 0.5, 0.04);
 }
 
+// a physics step the contacts cannot resolve is refused (it used to run and report a fall with
+// the feet 9.8 m deep); an unstable run exits 3 and says why.
+TEST(RunCli, ATooLongPhysicsStepIsRefusedAndAnUnstableRunExitsThree) {
+  auto r = RunCli("run flat --set sim.control_period=1 --set sim.substeps=1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("= 1 s is longer than the shortest contact time constant of this world, "
+                       "0.01 s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("use substeps >= 100"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  r = RunCli("run flat --duration 1 --set sim.substeps=3");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("use substeps >= 4"), std::string::npos) << r.err;
+  EXPECT_EQ(RunCli("run flat --duration 0.5 --set sim.substeps=4").exit_code, 0);
+
+  r = RunCli("run flat --duration 1 --set sim.max_velocity=1");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("unstable simulation: velocity blow-up"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out).value("status", ""), "unstable");
+}
+
 // a video name that starts with '-' is a file name for ffmpeg, not an option.
 TEST(RunCli, AVideoNameStartingWithADashIsAFile) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_dash_video";

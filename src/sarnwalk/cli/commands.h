@@ -10,9 +10,21 @@
 
 namespace sarnwalk::cli {
 
+// exit codes of sarnwalk:
+//   0 done (a trial that fell or timed out is a result, not a failure)
+//   1 internal error, or a MuJoCo library other than the one sarnwalk was built against
+//   2 bad input (unknown name, value out of range, unreadable file, unwritable output), nothing
+//     written
+//   3 the simulation became unstable (run), or some trial of an experiment ended with status
+//     "unstable" or "error" (each is listed on standard error; the tables are still written)
+inline constexpr int kExitDone = 0;
+inline constexpr int kExitInternal = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitUnstable = 3;
+
 // what a subcommand's callback reports back to main(): the process exit code.
 struct Context {
-  int exit_code = 0;
+  int exit_code = kExitDone;
 };
 
 // options shared by commands that take a configuration: --config FILE and --set key=value.

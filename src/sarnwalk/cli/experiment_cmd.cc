@@ -96,7 +96,20 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
             << "\n";
   if (args.plot) Plot(dir);
   std::cout << (args.format == "json" ? json : ConditionsText(result));
-  ctx.exit_code = 0;
+  std::string failed;
+  int n_failed = 0;
+  for (const auto& rec : result.records) {
+    const std::string status = rec.summary.value("status", "error");
+    if (status == "ok") continue;
+    ++n_failed;
+    failed += "  " + rec.id + ": " + status + ": " + rec.summary.value("reason", "") + "\n";
+  }
+  if (n_failed > 0) {
+    std::cerr << "sarnwalk: " << n_failed << " of " << result.records.size()
+              << " trials did not run to their end:\n"
+              << failed;
+  }
+  ctx.exit_code = n_failed > 0 ? kExitUnstable : kExitDone;
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     sim::RequireMatchingMujoco();
   } catch (const UserError& e) {
     std::cerr << "sarnwalk: " << e.what() << "\n";
-    return 1;
+    return cli::kExitInternal;
   }
   app.set_version_flag("--version", std::string("sarnwalk ") + kVersion + " (MuJoCo " +
                                         sim::MujocoVersion() + ")");
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     if (!known) {
       std::cerr << "sarnwalk: unknown subcommand '" << argv[1]
                 << "'; valid subcommands: " << cli::ListSubcommands(app) << "\n";
-      return 2;
+      return cli::kExitBadInput;
     }
   }
   try {
@@ -118,13 +118,13 @@ int main(int argc, char** argv) {
     }
     std::cerr << "run 'sarnwalk" << (where == &app ? "" : " " + where->get_name())
               << " --help' for details\n";
-    return 2;
+    return cli::kExitBadInput;
   } catch (const UserError& e) {
     std::cerr << "sarnwalk: " << e.what() << "\n";
-    return 2;
+    return cli::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "sarnwalk: internal error: " << e.what() << "\n";
-    return 1;
+    return cli::kExitInternal;
   }
   return ctx.exit_code;
 }

@@ -62,8 +62,8 @@ void Run(const RunArgs& args, Context& ctx) {
   p.record_series = !args.out.empty();
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   if (p.controller == "adaptive" && p.forward_model != "none") {
-    p.models = experiment::LoadOrTrainModels(
-        p.forward_model, args.model, robot_xml, [](const std::string& s) { std::cerr << s << "\n"; });
+    p.models = experiment::LoadOrTrainModels(p.forward_model, args.model, robot_xml,
+                                             [](const std::string& s) { std::cerr << s << "\n"; });
   }
   experiment::ValidateTrial(p);  // bad input fails here, before anything is written
 
@@ -105,7 +105,9 @@ void Run(const RunArgs& args, Context& ctx) {
               << (dir / "summary.json").string() << "\n";
   }
   Emit(args.format == "json" ? summary : SummaryText(summary), "");
-  ctx.exit_code = 0;
+  ctx.exit_code = result.status == "ok" ? kExitDone : kExitUnstable;
+  if (result.status != "ok")
+    std::cerr << "sarnwalk: unstable simulation: " << result.reason << "\n";
 }
 
 }  // namespace
@@ -131,11 +133,10 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
                           " (default: the course's: gap caterpillar, rough tetrapod, obstacle and "
                           "stairs wave, flat tetrapod)"),
       "gait");
-  Shorthand(
-      args->config,
-      sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
-          ->capture_default_str(),
-      "duration");
+  Shorthand(args->config,
+            sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
+                ->capture_default_str(),
+            "duration");
   sub->add_option("--param", args->params, "course parameter name=value (repeatable)")
       ->allow_extra_args(false)
       ->take_all();

@@ -84,10 +84,37 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
     if (m->body_rootid[b] == rear_body_) mass += m->body_mass[b];
   }
   weight_ = mass * std::abs(m->opt.gravity[2]);
+  RequireResolvableStep(m, params_);
 
   data_.reset(mj_makeData(m));
   if (!data_) throw UserError("MuJoCo: cannot allocate mjData");
   Reset();
+}
+
+double ShortestTimeConstant(const mjModel* m) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_solref[2 * g] > 0) shortest = std::min(shortest, m->geom_solref[2 * g]);
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_limited[j] && m->jnt_solref[2 * j] > 0) {
+      shortest = std::min(shortest, m->jnt_solref[2 * j]);
+    }
+  }
+  return shortest;
+}
+
+void RequireResolvableStep(const mjModel* m, const SimParams& params) {
+  const double dt = params.control_period / params.substeps;
+  const double tc = ShortestTimeConstant(m);
+  if (dt <= tc) return;
+  const long needed = static_cast<long>(std::ceil(params.control_period / tc - 1e-9));
+  throw UserError("sim: the physics step control_period / substeps = " +
+                  FormatNumber(params.control_period) + " / " + std::to_string(params.substeps) +
+                  " = " + FormatNumber(dt) + " s is longer than the shortest contact time " +
+                  "constant of this world, " + FormatNumber(tc) + " s, where MuJoCo would " +
+                  "soften that contact more than twofold; use substeps >= " +
+                  std::to_string(needed) + " for this control_period");
 }
 
 double Simulation::time() const { return data_->time; }

@@ -66,11 +66,22 @@ using UniqueMjData = std::unique_ptr<mjData, MjDataDeleter>;
 inline constexpr double kFrontRange = 0.40;  // m, front "ultrasonic" sensor range
 inline constexpr double kLegIrRange = 0.05;  // m, leg IR sensor range (reference: 0.0129)
 
+// the shortest positive contact or joint-limit time constant solref[0] of a compiled model, s.
+double ShortestTimeConstant(const mjModel* m);
+
+// throws UserError if the physics step control_period / substeps is longer than
+// ShortestTimeConstant(m): MuJoCo's safety clamp (time constant >= 2 steps) would then make that
+// contact more than twice as soft as the course says, and long steps end in blow-ups that read as
+// falls (control_period 1 s, substeps 1: the feet 9.8 m deep). With the hard ground's 0.01 s and
+// the default 0.0372 s tick this means substeps >= 4.
+void RequireResolvableStep(const mjModel* m, const SimParams& params);
+
 class Simulation {
  public:
   // compiles models/amos2.xml (read by the caller and passed as text) with the course world;
   // throws UserError with MuJoCo's message if the XML does not compile (or the compiler warns),
-  // or if params are out of range. Calls Reset().
+  // if params are out of range, or if the physics step is too long (RequireResolvableStep).
+  // Calls Reset().
   Simulation(const std::string& robot_xml, const CourseWorld& world, const SimParams& params = {});
 
   // puts the robot at the start pose in a standing posture (StandingCommand(), joints.h), lets it

@@ -44,7 +44,7 @@ TEST(CpgCli, BadInputNamesTheValueAndExitsTwo) {
 
   r = RunCli("cpg --gait wave --steps -3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--steps must be given and >= 0, got -3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--steps: must be in [0, 1000000], got '-3'"), std::string::npos) << r.err;
 
   r = RunCli("cpg --gait wave --mi 0.1 --steps 3");
   EXPECT_EQ(r.exit_code, 2);

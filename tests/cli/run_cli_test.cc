@@ -1,6 +1,7 @@
 // `sarnwalk run` and `sarnwalk courses`, through the real binary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -157,6 +158,37 @@ TEST(RunCli, ATooLongPhysicsStepIsRefusedAndAnUnstableRunExitsThree) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("unstable simulation: velocity blow-up"), std::string::npos) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out).value("status", ""), "unstable");
+}
+
+// integers are decimal ("010" is ten, "0x10" and "-1" for a seed are refused), sizes are bounded,
+// a folder is no config file, and a bad course parameter is refused before any model is trained.
+TEST(RunCli, StrictIntegersBoundedSizesAndNothingWrittenBeforeARefusal) {
+  auto r = RunCli("cpg --gait wave --steps 010");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 11);  // header and 10 ticks, not 8
+  r = RunCli("cpg --gait wave --steps 0x10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--steps: expects a decimal integer in [0, 1000000], got '0x10'"),
+            std::string::npos)
+      << r.err;
+  r = RunCli("cpg --gait wave --steps 100000000");  // used to end in bad_alloc
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("must be in [0, 1000000], got '100000000'"), std::string::npos) << r.err;
+  r = RunCli("run flat --seed -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--seed: must be in [0, "), std::string::npos) << r.err;
+
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_fresh";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  r = RunCli("run flat --config " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is not a regular file"), std::string::npos) << r.err;
+  r = RunCli("run flat --controller adaptive --param friction=99", "cd " + dir.string() + " &&");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("friction must be in [0.05, 5], got 99"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // no runs/cache trained first
+  std::filesystem::remove_all(dir);
 }
 
 // a video name that starts with '-' is a file name for ffmpeg, not an option.

@@ -43,6 +43,11 @@ CLI::Option* Shorthand(ConfigArgs& args, CLI::Option* option, const std::string&
 // "key=value" for each shorthand option that was given, then the --set overrides.
 std::vector<std::string> EffectiveSets(const ConfigArgs& args);
 
+// an integer option's value must be written in decimal digits, with an optional sign, and lie in
+// [lo, hi]; leading zeros are dropped ("010" is 10, not CLI11's octal 8; "0x10" and "1e3" are
+// refused). Use as option->transform(DecimalInteger(lo, hi)).
+CLI::Validator DecimalInteger(long long lo, long long hi);
+
 // prints `text` to stdout, or writes it atomically to `out` (and says where on stderr).
 void Emit(const std::string& text, const std::string& out);
 

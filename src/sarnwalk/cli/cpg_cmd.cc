@@ -19,6 +19,9 @@ struct CpgConfig {
   }
 };
 
+// the longest trace: 10 hours of control ticks, a table of about 200 MB
+constexpr long kMaxSteps = 1'000'000;
+
 struct CpgArgs {
   std::string gait;
   double mi = -1;          // < 0: not given
@@ -61,9 +64,6 @@ void RunCpg(const CpgArgs& args) {
   }
   if (!args.direction.empty()) config.locomotion.direction = args.direction;
   if (ShowConfig(args.config, config)) return;
-  if (args.steps < 0) {
-    throw UserError("--steps must be given and >= 0, got " + std::to_string(args.steps));
-  }
   Validate(config);
   const io::Table table = TraceTable(neural::RecordNetwork(config.locomotion, args.steps));
   Emit(args.format == "json" ? table.ToJson() : table.ToCsv(), args.out);
@@ -81,7 +81,9 @@ void AddCpgCommand(CLI::App& app, Context& ctx) {
          "--mi", [args](double v) { args->mi = v, args->mi_given = true; },
          "modulatory input of the CPG, [0, 0.5]")
       ->excludes("--gait");
-  sub->add_option("--steps", args->steps, "number of control ticks, >= 0")->required();
+  sub->add_option("--steps", args->steps, "number of control ticks")
+      ->required()
+      ->transform(DecimalInteger(0, kMaxSteps));
   sub->add_option("--direction", args->direction,
                   "walking direction: forward, backward, left, right (default: forward)");
   sub->add_option("--format", args->format, "output format")

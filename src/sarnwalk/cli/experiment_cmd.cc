@@ -3,6 +3,7 @@
 // per-trial records and a plot.
 #include <unistd.h>
 
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -121,8 +122,10 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
                         experiment::ExperimentNames());
   sub->add_option("name", args->name, "experiment: " + experiment::ExperimentNames())->required();
   sub->add_option("--trials", args->params.trials, "trials per condition (seeds 1..N)")
+      ->transform(DecimalInteger(INT_MIN, INT_MAX))  // the range: ExperimentParams
       ->capture_default_str();
   sub->add_option("--jobs", args->params.jobs, "worker threads (0 = all cores)")
+      ->transform(DecimalInteger(INT_MIN, INT_MAX))
       ->capture_default_str();
   sub->add_option("--duration", args->params.duration,
                   "simulated time per trial, s (0 = the experiment's default)")

@@ -1,4 +1,6 @@
 // sarnwalk: the command line. Thin: each subcommand parses, calls one library function, prints.
+#include <cerrno>
+#include <cstdlib>
 #include <iostream>
 
 #include "sarnwalk/cli/commands.h"
@@ -32,6 +34,26 @@ std::vector<std::string> EffectiveSets(const ConfigArgs& args) {
   }
   sets.insert(sets.end(), args.sets.begin(), args.sets.end());
   return sets;
+}
+
+CLI::Validator DecimalInteger(long long lo, long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& value) -> std::string {
+        const std::string got = value;
+        size_t i = (!value.empty() && (value[0] == '+' || value[0] == '-')) ? 1 : 0;
+        const bool digits = i < value.size() && value.find_first_not_of("0123456789", i) ==
+                                                    std::string::npos;
+        if (!digits) return "expects a decimal integer in " + range + ", got '" + got + "'";
+        while (i + 1 < value.size() && value[i] == '0') value.erase(i, 1);
+        errno = 0;
+        const long long v = std::strtoll(value.c_str(), nullptr, 10);
+        if (errno == ERANGE || v < lo || v > hi) {
+          return "must be in " + range + ", got '" + got + "'";
+        }
+        return "";
+      },
+      "INT in " + range);
 }
 
 void Emit(const std::string& text, const std::string& out) {

@@ -1,8 +1,10 @@
 // sarnwalk reservoir-bench: runs one reservoir benchmark (reservoir/benchmarks.h) and prints the
 // task error (NRMSE = RMSE / std of the target), the memory capacity where asked, and the
 // microseconds per step of the online path (reservoir step + RLS update).
+#include <climits>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -117,8 +119,11 @@ void AddReservoirBenchCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--task", args->task, "benchmark task")
       ->check(CLI::IsMember({"narma10", "mackey-glass", "memory-capacity"}))
       ->capture_default_str();
-  sub->add_option("--units", args->units, "reservoir neurons N")->capture_default_str();
+  sub->add_option("--units", args->units, "reservoir neurons N")
+      ->transform(DecimalInteger(INT_MIN, INT_MAX))  // the range: the reservoir's params
+      ->capture_default_str();
   sub->add_option("--seed", args->seed, "seed of the weights (data seed = seed + 4096)")
+      ->transform(DecimalInteger(0, std::numeric_limits<long long>::max()))
       ->capture_default_str();
   sub->add_option("--readout", args->readout, "readout training")
       ->check(CLI::IsMember({"rls", "ridge"}))

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "sarnwalk/cli/commands.h"
@@ -61,11 +62,11 @@ void Run(const RunArgs& args, Context& ctx) {
   p.course_params = args.params;
   p.record_series = !args.out.empty();
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
+  experiment::ValidateTrial(p);  // bad input fails here, before any model is trained or written
   if (p.controller == "adaptive" && p.forward_model != "none") {
     p.models = experiment::LoadOrTrainModels(p.forward_model, args.model, robot_xml,
                                              [](const std::string& s) { std::cerr << s << "\n"; });
   }
-  experiment::ValidateTrial(p);  // bad input fails here, before anything is written
 
   experiment::RecordingParams rec;
   rec.video = args.video;
@@ -142,7 +143,9 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
       ->take_all();
   Shorthand(
       args->config,
-      sub->add_option("--seed", args->seed, "seed of the random terrain")->capture_default_str(),
+      sub->add_option("--seed", args->seed, "seed of the random terrain")
+          ->transform(DecimalInteger(0, std::numeric_limits<long long>::max()))
+          ->capture_default_str(),
       "seed");
   sub->add_option("--out", args->out,
                   "folder for series.csv (sensors and motor commands per tick) and summary.json");
@@ -155,8 +158,12 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--snapshot-times", args->snapshot_times, "snapshot times, s, e.g. 1,5,10");
   sub->add_option("--snapshot-every", args->snapshot_every, "a snapshot every S seconds (0 = off)")
       ->capture_default_str();
-  sub->add_option("--width", args->width, "image width, pixels")->capture_default_str();
-  sub->add_option("--height", args->height, "image height, pixels")->capture_default_str();
+  sub->add_option("--width", args->width, "image width, pixels")
+      ->transform(DecimalInteger(1, 100000))  // the renderer checks the model's offscreen size
+      ->capture_default_str();
+  sub->add_option("--height", args->height, "image height, pixels")
+      ->transform(DecimalInteger(1, 100000))
+      ->capture_default_str();
   sub->add_option("--view", args->view, "camera view")
       ->check(CLI::IsMember({"three-quarter", "side", "front"}))
       ->capture_default_str();

@@ -109,7 +109,12 @@ void ValidateTrial(const TrialParams& params) {
   TrialParams copy = params;
   Validate(copy);
   sim::MakeCourse(params.course, params.course_params);
-  control::MakeController(params.controller, ControllerConfigOf(params));
+  // forward models not yet loaded (the caller loads or trains them after this check): everything
+  // else of the controller is checked now, with the control condition's
+  if (copy.controller == "adaptive" && copy.forward_model != "none" && !copy.models) {
+    copy.forward_model = "none";
+  }
+  control::MakeController(copy.controller, ControllerConfigOf(copy));
 }
 
 TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,

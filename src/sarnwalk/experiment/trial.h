@@ -171,7 +171,8 @@ struct TrialHooks {
 };
 
 // checks course, course parameters, controller and gait; throws UserError naming the bad value and
-// the valid ones. RunTrial() calls it; callers may call it first to fail before writing anything.
+// the valid ones. RunTrial() calls it; callers may call it first to fail before writing anything,
+// also before the forward models are loaded (`models` empty: checked as far as possible without).
 void ValidateTrial(const TrialParams& params);
 
 // runs one trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError for

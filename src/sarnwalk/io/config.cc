@@ -67,6 +67,10 @@ void LoadToml(std::string_view text, std::string_view source, const std::vector<
 }
 
 void LoadTomlFile(const std::filesystem::path& path, const std::vector<FieldRef>& fields) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw UserError("config file '" + path.string() + "' is not a regular file");
+  }
   std::ifstream in(path);
   if (!in) throw UserError("cannot read config file '" + path.string() + "'");
   std::stringstream buf;

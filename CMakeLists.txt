@@ -56,6 +56,15 @@ function(sarnwalk_module name)
 endfunction()
 
 sarnwalk_module(common)
+# the commit being built, written at every build (cmake/commit.cmake), compiled into common
+set(_commit_cc ${CMAKE_BINARY_DIR}/generated/sarnwalk/commit.cc)
+add_custom_target(sarnwalk_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${_commit_cc}
+          -P ${CMAKE_SOURCE_DIR}/cmake/commit.cmake
+  BYPRODUCTS ${_commit_cc}
+  COMMENT "commit of the source tree")
+target_sources(sarnwalk_common PRIVATE ${_commit_cc})
+add_dependencies(sarnwalk_common sarnwalk_commit)
 sarnwalk_module(neural DEPS sarnwalk_common)
 sarnwalk_module(reservoir DEPS sarnwalk_common Eigen3::Eigen)
 sarnwalk_module(sim DEPS sarnwalk_common mujoco::mujoco ${OSMESA_LIBRARY} ${LODEPNG_LIBRARY})

@@ -17,7 +17,8 @@ using testing::RunCli;
 TEST(MujocoCli, VersionNamesSarnwalkAndTheMujocoItRunsOn) {
   const auto r = RunCli("--version");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.out.find("(MuJoCo " + sim::MujocoVersion() + ")"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", MuJoCo " + sim::MujocoVersion() + ")"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(commit "), std::string::npos) << r.out;
   EXPECT_EQ(sim::MujocoVersion(), std::to_string(mjVERSION_HEADER / 1000000) + "." +
                                       std::to_string(mjVERSION_HEADER / 1000 % 1000) + "." +
                                       std::to_string(mjVERSION_HEADER % 1000));

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_test_util.h"
+#include "sarnwalk/sim/mujoco_version.h"
+#include "sarnwalk/version.h"
 
 namespace sarnwalk {
 namespace {
@@ -59,6 +61,21 @@ TEST(RunCli, OutWritesSeriesAndSummary) {
   const auto summary = nlohmann::json::parse(testing::Slurp(dir / "summary.json"));
   EXPECT_EQ(summary["seed"], 4);
   EXPECT_EQ(nlohmann::json::parse(r.out), summary);
+  // where it came from and with what: provenance, every trial parameter, and a params.toml that
+  // runs the same trial again
+  EXPECT_EQ(summary["provenance"]["mujoco"], sim::MujocoVersion());
+  EXPECT_EQ(summary["provenance"]["sarnwalk"], kVersion);
+  EXPECT_EQ(summary["trial_params"]["seed"], 4);
+  EXPECT_EQ(summary["trial_params"]["gait"], "tetrapod");
+  const auto again = RunCli("run rough --config " + (dir / "params.toml").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  auto a = nlohmann::json::parse(again.out), b = summary;
+  for (auto* j : {&a, &b}) {
+    j->erase("wall_time_s");
+    j->erase("realtime_factor");
+    (*j)["trial_params"].erase("record_series");  // set by --out
+  }
+  EXPECT_EQ(a, b);
   std::filesystem::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/version.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -75,7 +76,12 @@ TEST(Sweep, ARerunReusesFinishedRecords) {
   EXPECT_TRUE(second[0].reused);
   EXPECT_FALSE(second[1].reused);
   EXPECT_TRUE(second[2].reused);
+  EXPECT_FALSE(second[3].reused);  // the trial that ended in an error runs again
+  EXPECT_EQ(second[3].summary.value("status", ""), "error");
   EXPECT_EQ(second[0].summary, first[0].summary);
+  // and it knows the code it ran with
+  EXPECT_EQ(second[0].summary["params"]["sarnwalk_commit"], kCommit);
+  EXPECT_EQ(second[0].summary["provenance"]["commit"], kCommit);
   // the record knows the course's resolved parameters and the robot model it ran with
   EXPECT_EQ(second[0].summary["params"]["course_resolved"]["max_height"].get<double>(), 0.08);
   EXPECT_EQ(second[0].summary["params"]["models_fnv1a"], "none");

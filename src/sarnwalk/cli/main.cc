@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
     std::cerr << "sarnwalk: " << e.what() << "\n";
     return cli::kExitInternal;
   }
-  app.set_version_flag("--version", std::string("sarnwalk ") + kVersion + " (MuJoCo " +
-                                        sim::MujocoVersion() + ")");
+  app.set_version_flag("--version", std::string("sarnwalk ") + kVersion + " (commit " + kCommit +
+                                        ", MuJoCo " + sim::MujocoVersion() + ")");
   app.require_subcommand(1);
   cli::Context ctx;
   cli::AddCpgCommand(app, ctx);

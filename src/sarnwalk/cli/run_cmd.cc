@@ -100,10 +100,15 @@ void Run(const RunArgs& args, Context& ctx) {
   const std::string summary = experiment::SummaryJson(p, result);
   if (!args.out.empty()) {
     const std::filesystem::path dir(args.out);
+    std::string rerun = "sarnwalk run " + p.course + " --config params.toml";
+    for (const auto& cp : p.course_params) rerun += " --param " + cp;
+    experiment::TrialParams effective = p;
     io::WriteFileAtomic(dir / "series.csv", result.series.ToCsv());
     io::WriteFileAtomic(dir / "summary.json", summary);
+    io::WriteFileAtomic(dir / "params.toml", "# every trial parameter of this run; the same run: " +
+                                                 rerun + "\n" + io::ToToml(Flatten(effective)));
     std::cerr << "wrote " << (dir / "series.csv").string() << ", "
-              << (dir / "summary.json").string() << "\n";
+              << (dir / "summary.json").string() << ", " << (dir / "params.toml").string() << "\n";
   }
   Emit(args.format == "json" ? summary : SummaryText(summary), "");
   ctx.exit_code = result.status == "ok" ? kExitDone : kExitUnstable;

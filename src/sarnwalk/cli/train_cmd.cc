@@ -11,6 +11,7 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/experiment/training.h"
+#include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/forward_model/model_file.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
@@ -59,6 +60,7 @@ void Train(const TrainArgs& args, Context& ctx) {
   }
   j["legs"] = legs;
   j["params"] = io::ToJson(Flatten(p));
+  j["provenance"] = experiment::Provenance();
   const std::filesystem::path dir(args.out);
   std::string wrote;
   if (r.status == "ok") {

@@ -17,5 +17,8 @@ class UserError : public std::runtime_error {
 
 // formats a double compactly for messages ("0.15", "1e-06").
 std::string FormatNumber(double value);
+// the shortest text that reads back as exactly `value` ("0.1", "0.16666666666666666"): for text
+// that is read again (config files, --show-config).
+std::string ExactNumber(double value);
 
 }  // namespace sarnwalk

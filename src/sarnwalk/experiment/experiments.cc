@@ -5,6 +5,7 @@
 #include <map>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/io/config.h"
 
 namespace sarnwalk::experiment {
@@ -168,6 +169,10 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
   const std::vector<SweepTrial> plan = experiment.plan(p, models);
   ExperimentResult result;
   result.name = std::string(experiment.name);
+  result.params = io::ToJson(Flatten(p));
+  result.params["config_file"] = p.config_file.string();
+  result.params["sets"] = p.sets;
+  result.params["course_params"] = p.course_params;
   result.records = RunSweep(plan, robot_xml, p.jobs, records, progress);
 
   std::map<std::vector<std::string>, size_t> index;
@@ -257,7 +262,12 @@ std::string ConditionsJson(const ExperimentResult& result) {
     j["errors"] = c.errors;
     conditions.push_back(j);
   }
-  return nlohmann::json{{"experiment", result.name}, {"conditions", conditions}}.dump(2) + "\n";
+  return nlohmann::json{{"experiment", result.name},
+                        {"provenance", Provenance()},
+                        {"experiment_params", result.params},
+                        {"conditions", conditions}}
+             .dump(2) +
+         "\n";
 }
 
 }  // namespace sarnwalk::experiment

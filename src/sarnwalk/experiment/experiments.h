@@ -68,6 +68,9 @@ struct ConditionSummary {
 
 struct ExperimentResult {
   std::string name;
+  // the experiment's parameters as run: its fields, the trial overrides (config file, sets) and
+  // the course overrides, for conditions.json
+  nlohmann::json params;
   std::vector<SweepRecord> records;
   std::vector<ConditionSummary> conditions;
 };

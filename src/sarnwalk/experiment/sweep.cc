@@ -14,6 +14,7 @@
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/sim/course.h"
+#include "sarnwalk/version.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -34,6 +35,7 @@ nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
   }
   j["robot_fnv1a"] = robot_hash;
   j["models_fnv1a"] = models_hash;
+  j["sarnwalk_commit"] = kCommit;  // the code that ran it (version.h)
   j["labels"] = t.labels;
   return j;
 }
@@ -78,7 +80,8 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
       if (!file.empty() && std::filesystem::exists(file)) {
         try {
           auto old = nlohmann::json::parse(io::ReadFile(file));
-          if (old.value("params", nlohmann::json()) == params) {
+          // a trial that ended in an error or unstable is run again, not reused
+          if (old.value("params", nlohmann::json()) == params && old.value("status", "") == "ok") {
             rec.summary = std::move(old);
             rec.reused = true;
           }

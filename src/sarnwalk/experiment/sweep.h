@@ -9,8 +9,10 @@
 //   - a record that cannot be written is an error of the sweep, not of the trial: the records
 //     folder is checked before the first trial, and a later write failure stops the workers and is
 //     raised (UserError) in the calling thread;
-//   - a rerun with the same records folder skips the trials whose record exists and was made with
-//     the same parameters.
+//   - a rerun with the same records folder skips the trials whose record exists, ended with status
+//     "ok" (an error or unstable trial is run again) and was made with the same parameters and the
+//     same commit of sarnwalk (with uncommitted changes, "<commit>+dirty" does not tell edits
+//     apart: use a new records folder then).
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -39,10 +41,10 @@ struct SweepRecord {
 int EffectiveJobs(int jobs);
 
 // runs every trial; `records` may be empty (no records, no reuse). A record in `records` is reused
-// only if it was written for the same parameters: the trial parameters, the course's resolved
-// parameters (defaults included), and the FNV-1a hashes of the robot model text and of the forward
-// models. A code change that keeps all of these (a new physics rule, a fixed bug) is not seen: run
-// with a fresh `records` directory then. `progress(done, total)` is called from worker threads
+// only if its trial ended with status "ok" and it was written for the same parameters: the trial
+// parameters, the course's resolved parameters (defaults included), the FNV-1a hashes of the robot
+// model text and of the forward models, and the sarnwalk commit. An edit of an uncommitted tree
+// keeps the commit ("+dirty"): run with a fresh `records` directory then. `progress(done, total)` is called from worker threads
 // (serialized). Returns the records in the order of `trials`.
 std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
                                   int jobs, const std::filesystem::path& records,

@@ -14,6 +14,7 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/rng.h"
 #include "sarnwalk/control/controller.h"
+#include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/sim/course.h"
 
@@ -239,6 +240,9 @@ std::string SummaryJson(const TrialParams& params, const TrialResult& r) {
     }
   }
   j["course_params"] = cp;
+  j["provenance"] = Provenance();
+  TrialParams effective = params;
+  j["trial_params"] = io::ToJson(Flatten(effective));  // every key of `run --show-config`
   j["controller"] = params.controller;
   j["gait"] = params.gait.empty() ? std::string(DefaultsOf(params.course).gait) : params.gait;
   if (params.controller == "adaptive") {

@@ -184,7 +184,9 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
 // contact_<leg> x 6, range_FR, range_FL, ir_<leg> x 6, cmd_<motor> x 19.
 std::vector<std::string> SeriesColumns();
 
-// the summary as a JSON object text (no time series), fields named as in TrialResult, NaN as null.
+// the summary as a JSON object text (no time series), fields named as in TrialResult, NaN as null,
+// with the trial's course parameters (defaults resolved), its every trial parameter
+// ("trial_params", the keys of `run --show-config`) and its provenance (provenance.h).
 std::string SummaryJson(const TrialParams& params, const TrialResult& result);
 
 // the text of the robot model file: `path` if it exists, else `path` relative to the parent of the

@@ -138,6 +138,12 @@ TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir));
   r = RunCli("train --forward-model lstm");
   EXPECT_EQ(r.exit_code, 2);
+  // a walk too long to keep in memory is refused before it starts (it ended in bad_alloc)
+  r = RunCli("train --out " + dir.string() + " --set gait_block=1000000 --set cycles=100");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("= 300000000 ticks is longer than the 1000000 ticks"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
 TEST(RunCli, AdaptiveControllerRejectsACorruptModelFile) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sarnwalk/common/serial.h"
+
 #include "support/user_error.h"
 
 #include "sarnwalk/common/error.h"
@@ -81,6 +83,20 @@ TEST(ModelFile, CorruptTruncatedAndForeignFilesAreClearErrors) {
             std::string::npos);
   EXPECT_NE(ErrorOf("hello\n").find("not a sarnwalk forward-model file"), std::string::npos);
   EXPECT_NE(ErrorOf("").find("empty file"), std::string::npos);
+}
+
+// a model whose weights are not finite is refused even with a valid checksum (it used to load and
+// predict NaN).
+TEST(ModelFile, NonFiniteAdaptiveNeuronWeightsAreRefused) {
+  const std::string text = SerializeLegModels(Trained(false));
+  const size_t slot = text.find("\nslot 0 ");
+  ASSERT_NE(slot, std::string::npos);
+  const size_t w_in = slot + std::string("\nslot 0 ").size();
+  const size_t end = text.find(' ', w_in);
+  std::string bad = text.substr(0, w_in) + "nan" + text.substr(end);
+  bad = bad.substr(0, bad.rfind("checksum "));
+  bad += "checksum " + HexU64(Fnv1a64(bad)) + "\n";
+  EXPECT_NE(ErrorOf(bad).find("slot 0 has a non-finite weight"), std::string::npos) << ErrorOf(bad);
 }
 
 }  // namespace

@@ -26,10 +26,26 @@ std::unique_ptr<forward_model::ForwardModel> MakeModel(const TrainingParams& p, 
 
 }  // namespace
 
+void ValidateTraining(const TrainingParams& params) {
+  TrainingParams p = params;
+  Validate(p);
+  if (p.eval_ticks > p.gait_block) {
+    throw UserError("eval_ticks must be <= gait_block (" + std::to_string(p.gait_block) +
+                    "), got " + std::to_string(p.eval_ticks));
+  }
+  const long long ticks = 1LL * forward_model::kNumGaitSlots * p.gait_block * p.cycles;
+  if (ticks > kMaxTrainingTicks) {
+    throw UserError("the training walk of 3 gaits x gait_block " + std::to_string(p.gait_block) +
+                    " x cycles " + std::to_string(p.cycles) + " = " + std::to_string(ticks) +
+                    " ticks is longer than the " + std::to_string(kMaxTrainingTicks) +
+                    " ticks it may have (its series is kept in memory)");
+  }
+}
+
 WalkRecord RecordTrainingWalk(const TrainingParams& training, const std::string& robot_xml,
                               const TrainingProgress& progress) {
   TrainingParams params = training;
-  Validate(params);
+  ValidateTraining(params);
   auto course = sim::MakeCourse("flat");
   sim::Simulation sim(robot_xml, course->Build(1), params.sim);  // flat: no random terrain
   neural::LocomotionParams lp;
@@ -68,7 +84,7 @@ WalkRecord RecordTrainingWalk(const TrainingParams& training, const std::string&
 TrainingResult TrainForwardModels(const TrainingParams& params, const std::string& robot_xml,
                                   const TrainingProgress& progress) {
   TrainingParams p = params;
-  Validate(p);
+  ValidateTraining(p);
   const WalkRecord walk = RecordTrainingWalk(p, robot_xml, progress);
   TrainingResult result = LearnFromWalk(p, walk, progress);
   result.walk_wall_s = walk.wall_s;
@@ -78,11 +94,7 @@ TrainingResult TrainForwardModels(const TrainingParams& params, const std::strin
 TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,
                              const TrainingProgress& progress) {
   TrainingParams p = params;
-  Validate(p);
-  if (p.eval_ticks > p.gait_block) {
-    throw UserError("eval_ticks must be <= gait_block (" + std::to_string(p.gait_block) +
-                    "), got " + std::to_string(p.eval_ticks));
-  }
+  ValidateTraining(p);
   TrainingResult result;
   if (walk.status != "ok") {
     result.status = walk.status;

@@ -31,6 +31,10 @@
 
 namespace sarnwalk::experiment {
 
+// the longest training walk: 1,000,000 ticks (44 x the paper's 22,500; about 10 hours of walking),
+// whose per-tick series takes a few hundred MB
+inline constexpr long long kMaxTrainingTicks = 1'000'000;
+
 struct TrainingParams {
   std::string forward_model = "sarn";  // sarn or adaptive-neuron
   int gait_block = 2500;               // ticks per gait (paper: 2500)
@@ -91,6 +95,10 @@ struct WalkRecord {
 };
 WalkRecord RecordTrainingWalk(const TrainingParams& params, const std::string& robot_xml,
                               const TrainingProgress& progress = {});
+
+// checks the fields' ranges, eval_ticks <= gait_block and the walk's length against
+// kMaxTrainingTicks; throws UserError naming the value. The functions below call it first.
+void ValidateTraining(const TrainingParams& params);
 
 // steps 2 and 3 on a recorded walk (its ticks must follow params' gait_block and cycles).
 TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,

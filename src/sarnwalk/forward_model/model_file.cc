@@ -107,8 +107,15 @@ std::unique_ptr<ForwardModel> ParseNeuron(std::string_view payload, const std::s
         !ParseHexDouble(t[7], w.e_bar) || (t[5] != "0" && t[5] != "1")) {
       throw UserError(where + ": malformed slot line '" + std::string(line) + "'");
     }
+    if (!std::isfinite(w.w_in) || !std::isfinite(w.w_rec) || !std::isfinite(w.b) ||
+        !std::isfinite(w.e_bar)) {
+      throw UserError(where + ": slot " + std::to_string(g) + " has a non-finite weight");
+    }
+    const auto calm = std::from_chars(t[6].data(), t[6].data() + t[6].size(), w.calm_ticks);
+    if (calm.ec != std::errc() || calm.ptr != t[6].data() + t[6].size() || w.calm_ticks < 0) {
+      throw UserError(where + ": malformed slot line '" + std::string(line) + "'");
+    }
     w.converged = t[5] == "1";
-    w.calm_ticks = std::atoi(t[6].c_str());
     model->SetWeights(g, w);
   }
   return model;

@@ -123,3 +123,9 @@ endforeach()
 # Peer comparison with ReservoirPy: bench/peers/run.sh (bench/peers/README.md).
 add_executable(sarnwalk_rls_loop ${CMAKE_SOURCE_DIR}/bench/peers/sarnwalk_rls_loop.cc)
 target_link_libraries(sarnwalk_rls_loop PRIVATE sarnwalk_reservoir)
+
+# libFuzzer targets: fuzz/CMakeLists.txt, scripts/fuzz.sh (clang only, off by default).
+option(SARNWALK_FUZZ "build the libFuzzer targets of fuzz/ (clang)" OFF)
+if(SARNWALK_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -5,7 +5,7 @@ JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 OUT   ?= runs
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test bench format clean
+.PHONY: all deps configure build run test bench fuzz format clean
 
 all: build
 
@@ -30,6 +30,10 @@ test: build
 
 bench: build
 	@for b in $(BUILD)/*_bench; do echo "== $$b"; $$b --benchmark_counters_tabular=true || exit 1; done
+
+# libFuzzer targets (clang) in build-fuzz/, each run for 60 s; non-zero on any finding (README).
+fuzz: deps
+	bash scripts/fuzz.sh 60
 
 format:
 	@find src tests bench -name '*.h' -o -name '*.cc' | xargs clang-format -i

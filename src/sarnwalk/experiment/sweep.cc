@@ -40,6 +40,15 @@ nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
 
 }  // namespace
 
+std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params) {
+  try {
+    auto old = nlohmann::json::parse(text);
+    if (old.value("params", nlohmann::json()) == params) return old;
+  } catch (const nlohmann::json::exception&) {
+  }
+  return std::nullopt;
+}
+
 int EffectiveJobs(int jobs) {
   if (jobs > 0) return jobs;
   return std::max(1u, std::thread::hardware_concurrency());
@@ -77,13 +86,12 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
       const std::filesystem::path file = records.empty() ? "" : records / (t.id + ".json");
       if (!file.empty() && std::filesystem::exists(file)) {
         try {
-          auto old = nlohmann::json::parse(io::ReadFile(file));
-          if (old.value("params", nlohmann::json()) == params) {
-            rec.summary = std::move(old);
+          if (auto old = ReusableRecord(io::ReadFile(file), params)) {
+            rec.summary = std::move(*old);
             rec.reused = true;
           }
         } catch (const std::exception&) {
-          // unreadable record: run the trial again
+          // unreadable file: run the trial again
         }
       }
       if (!rec.reused) {

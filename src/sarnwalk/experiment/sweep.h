@@ -14,7 +14,9 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,6 +39,11 @@ struct SweepRecord {
 
 // number of worker threads for `jobs` (0 = all cores).
 int EffectiveJobs(int jobs);
+
+// the summary of a finished trial from the text of its record (<records>/<id>.json), if the record
+// can be reused for a trial with `params` (the record's "params"); nullopt if the text is not a
+// record or was written for other parameters (the trial is run again). Never throws.
+std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params);
 
 // runs every trial; `records` may be empty (no records, no reuse). A record in `records` is reused
 // only if it was written for the same parameters: the trial parameters, the course's resolved

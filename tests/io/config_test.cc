@@ -56,6 +56,38 @@ TEST(Config, ShippedConfigLoadsAndRoundTrips) {
   EXPECT_EQ(ToJson(Flatten(c)), ToJson(Flatten(d)));
 }
 
+// found by fuzz/config_fuzz.cc: doubles were written and read with 10 significant digits, so the
+// --show-config text of the defaults loaded back to other values (reflex.an_fti_gain 11/23 became
+// 0.4782608696) and a config value was rounded before it was checked.
+struct Exact {
+  double third = 1.0 / 3.0;
+  double below_one = 0.5;
+  template <class V>
+  void Visit(V& v) {
+    v("third", third, {.lo = 0.0, .hi = 1.0});
+    v("below_one", below_one, {.lo = 0.0, .hi = 1.0, .hi_open = true});
+  }
+};
+
+TEST(Config, DoublesRoundTripExactly) {
+  Exact e;
+  Exact d;
+  d.third = 0;
+  LoadToml(ToToml(Flatten(e)), "shown", Flatten(d));
+  EXPECT_EQ(d.third, 1.0 / 3.0);
+  EXPECT_EQ(ToJson(Flatten(e)), ToJson(Flatten(d)));
+  LoadToml("below_one = 0.99999999999\nthird = 0.12345678901234567\n", "t.toml", Flatten(d));
+  EXPECT_EQ(d.below_one, 0.99999999999);
+  EXPECT_EQ(d.third, 0.12345678901234567);
+  // and --set, shown and set again
+  ApplyAssignments({"third=0.1234567890123"}, Flatten(d));
+  const auto fields = Flatten(d);
+  const FieldRef& third = FindField(fields, "third");
+  Exact f;
+  ApplyAssignments({"third=" + third.ValueText()}, Flatten(f));
+  EXPECT_EQ(f.third, 0.1234567890123);
+}
+
 TEST(Files, AtomicWriteLeavesNoTemporaryAndReadsBack) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_files_test";
   std::filesystem::remove_all(dir);

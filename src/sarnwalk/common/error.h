@@ -18,4 +18,8 @@ class UserError : public std::runtime_error {
 // formats a double compactly for messages ("0.15", "1e-06").
 std::string FormatNumber(double value);
 
+// formats a double exactly: the shortest text that reads back to the same double ("0.15",
+// "0.4782608695652174"), for values that are read back (config dumps, parameter values).
+std::string FormatExact(double value);
+
 }  // namespace sarnwalk

@@ -56,7 +56,7 @@ std::string FieldRef::RangeText() const {
 
 std::string FieldRef::ValueText() const {
   switch (kind) {
-    case FieldKind::kDouble: return FormatNumber(*static_cast<double*>(ptr));
+    case FieldKind::kDouble: return FormatExact(*static_cast<double*>(ptr));
     case FieldKind::kInt: return std::to_string(*static_cast<int*>(ptr));
     case FieldKind::kUint64: return std::to_string(*static_cast<std::uint64_t*>(ptr));
     case FieldKind::kBool: return *static_cast<bool*>(ptr) ? "true" : "false";

@@ -50,7 +50,7 @@ struct FieldRef {
 
   // "[0, 0.5]", "(0, 1]", ">= 0", "one of: a, b".
   std::string RangeText() const;
-  // the current value as text ("0.06", "true", "wave").
+  // the current value as text ("0.06", "true", "wave"); a double reads back exactly.
   std::string ValueText() const;
   // parses text into the field; throws UserError naming the path and the valid range.
   void SetFromText(std::string_view text) const;

@@ -34,7 +34,7 @@ void LoadNode(const toml::table& table, const std::string& prefix, std::string_v
     } else if (node.is_integer()) {
       text = std::to_string(*node.value<std::int64_t>());
     } else if (node.is_floating_point()) {
-      text = FormatNumber(*node.value<double>());
+      text = FormatExact(*node.value<double>());
     } else {
       throw UserError(std::string(source) + ": " + path + " must be a single value (" +
                       field->RangeText() + ")");

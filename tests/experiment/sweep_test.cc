@@ -85,6 +85,35 @@ TEST(Sweep, ARerunReusesFinishedRecords) {
   std::filesystem::remove_all(dir);
 }
 
+// found by fuzz/record_fuzz.cc: a record with the trial's "params" was reused whatever else it
+// held, and the tables then read it as RunSweep writes it: without "labels" TrialsCsv indexed a
+// missing key of a const JSON object (an assertion, undefined behaviour without asserts), and a
+// "status" or "success" of another type threw a JSON type error (exit 1, not a rerun).
+TEST(Sweep, OnlyARecordAsTheSweepWritesItIsReused) {
+  const nlohmann::json params = {{"course", "flat"}, {"seed", 1}};
+  const std::string good =
+      R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true,
+          "labels": {"course": "flat"}, "reason": "", "fell": false, "traverse_time_s": 12.5})";
+  const auto reused = ReusableRecord(good, params);
+  ASSERT_TRUE(reused.has_value());
+  EXPECT_EQ((*reused)["traverse_time_s"], 12.5);
+  EXPECT_FALSE(ReusableRecord(good, {{"course", "flat"}, {"seed", 2}}));  // another trial
+  for (const char* bad : {
+           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true})",
+           R"({"params": {"course": "flat", "seed": 1}, "status": 1, "success": true, "labels": {}})",
+           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": "yes", "labels": {}})",
+           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {"course": 3}})",
+           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "reason": 0})",
+           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "fell": 0})",
+           R"([{"params": {"course": "flat", "seed": 1}}])", R"({"params": )", ""}) {
+    EXPECT_FALSE(ReusableRecord(bad, params)) << bad;
+  }
+  // what the tables make of a reused record
+  ExperimentResult result;
+  result.records.push_back({.id = "flat_1", .summary = *reused, .reused = true});
+  EXPECT_NE(TrialsCsv(result).find("flat_1,flat,,ok,1,12.5"), std::string::npos) << TrialsCsv(result);
+}
+
 TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
   ExperimentParams e;
   e.course_params = {"friction=2", "layer=0"};

@@ -41,12 +41,24 @@ nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
 }  // namespace
 
 std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params) {
-  try {
-    auto old = nlohmann::json::parse(text);
-    if (old.value("params", nlohmann::json()) == params) return old;
-  } catch (const nlohmann::json::exception&) {
+  auto old = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!old.is_object()) return std::nullopt;
+  const auto has = [&](const char* key, nlohmann::json::value_t type, bool required) {
+    const auto it = old.find(key);
+    if (it == old.end()) return !required;
+    return it->type() == type;
+  };
+  using Type = nlohmann::json::value_t;
+  if (!has("status", Type::string, true) || !has("success", Type::boolean, true) ||
+      !has("labels", Type::object, true) || !has("reason", Type::string, false) ||
+      !has("fell", Type::boolean, false)) {
+    return std::nullopt;
   }
-  return std::nullopt;
+  for (const auto& [name, value] : old["labels"].items()) {
+    if (!value.is_string()) return std::nullopt;
+  }
+  if (!old.contains("params") || old["params"] != params) return std::nullopt;
+  return old;
 }
 
 int EffectiveJobs(int jobs) {

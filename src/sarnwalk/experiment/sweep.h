@@ -42,7 +42,9 @@ int EffectiveJobs(int jobs);
 
 // the summary of a finished trial from the text of its record (<records>/<id>.json), if the record
 // can be reused for a trial with `params` (the record's "params"); nullopt if the text is not a
-// record or was written for other parameters (the trial is run again). Never throws.
+// record as RunSweep writes it (a JSON object with "status" a string, "success" a bool, "labels" an
+// object of strings, and "reason" a string and "fell" a bool if present: what the experiment's
+// tables read) or was written for other parameters (the trial is run again). Never throws.
 std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params);
 
 // runs every trial; `records` may be empty (no records, no reuse). A record in `records` is reused

@@ -88,6 +88,25 @@ TEST(Config, DoublesRoundTripExactly) {
   EXPECT_EQ(f.third, 0.1234567890123);
 }
 
+// found by fuzz/config_fuzz.cc: string values were written between quotes unescaped, so a value
+// with a quote (course = "\" = ") gave a --show-config text that is not TOML.
+struct Text {
+  std::string name;
+  template <class V>
+  void Visit(V& v) {
+    v("name", name, {.doc = "any text"});
+  }
+};
+
+TEST(Config, StringsWithQuotesAndControlCharactersRoundTrip) {
+  Text c;
+  LoadToml("name = \"a \\\" = \\\\ \\t\\u0001 \u00e9\"\n", "t.toml", Flatten(c));
+  EXPECT_EQ(c.name, "a \" = \\ \t\x01 \u00e9");
+  Text d;
+  LoadToml(ToToml(Flatten(c)), "shown", Flatten(d));
+  EXPECT_EQ(d.name, c.name);
+}
+
 TEST(Files, AtomicWriteLeavesNoTemporaryAndReadsBack) {
   const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_files_test";
   std::filesystem::remove_all(dir);

@@ -1,5 +1,6 @@
 #include "sarnwalk/io/config.h"
 
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -51,6 +52,25 @@ void LoadNode(const toml::table& table, const std::string& prefix, std::string_v
   }
 }
 
+// a TOML basic string: quoted, with quotes, backslashes and control characters escaped.
+std::string TomlString(std::string_view s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
 }  // namespace
 
 void LoadToml(std::string_view text, std::string_view source, const std::vector<FieldRef>& fields) {
@@ -100,7 +120,7 @@ std::string ToToml(const std::vector<FieldRef>& fields) {
       const size_t dot = f->path.rfind('.');
       const std::string key = dot == std::string::npos ? f->path : f->path.substr(dot + 1);
       std::string value = f->ValueText();
-      if (f->kind == FieldKind::kString) value = "\"" + value + "\"";
+      if (f->kind == FieldKind::kString) value = TomlString(value);
       if (f->kind == FieldKind::kDouble && value.find_first_of(".eEn") == std::string::npos) {
         value += ".0";
       }

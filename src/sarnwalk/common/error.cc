@@ -11,9 +11,10 @@ std::string FormatNumber(double value) {
   return buf;
 }
 
-std::string ExactNumber(double value) {
+std::string FormatExact(double value) {
   char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, res.ptr);
 }
 
 }  // namespace sarnwalk

@@ -42,6 +42,28 @@ nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
 
 }  // namespace
 
+std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params) {
+  auto old = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!old.is_object()) return std::nullopt;
+  const auto has = [&](const char* key, nlohmann::json::value_t type, bool required) {
+    const auto it = old.find(key);
+    if (it == old.end()) return !required;
+    return it->type() == type;
+  };
+  using Type = nlohmann::json::value_t;
+  if (!has("status", Type::string, true) || !has("success", Type::boolean, true) ||
+      !has("labels", Type::object, true) || !has("reason", Type::string, false) ||
+      !has("fell", Type::boolean, false)) {
+    return std::nullopt;
+  }
+  for (const auto& [name, value] : old["labels"].items()) {
+    if (!value.is_string()) return std::nullopt;
+  }
+  if (!old.contains("params") || old["params"] != params) return std::nullopt;
+  if (old["status"] != "ok") return std::nullopt;  // an error or unstable trial is run again
+  return old;
+}
+
 int EffectiveJobs(int jobs) {
   if (jobs > 0) return jobs;
   return std::max(1u, std::thread::hardware_concurrency());
@@ -79,14 +101,12 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
       const std::filesystem::path file = records.empty() ? "" : records / (t.id + ".json");
       if (!file.empty() && std::filesystem::exists(file)) {
         try {
-          auto old = nlohmann::json::parse(io::ReadFile(file));
-          // a trial that ended in an error or unstable is run again, not reused
-          if (old.value("params", nlohmann::json()) == params && old.value("status", "") == "ok") {
-            rec.summary = std::move(old);
+          if (auto old = ReusableRecord(io::ReadFile(file), params)) {
+            rec.summary = std::move(*old);
             rec.reused = true;
           }
         } catch (const std::exception&) {
-          // unreadable record: run the trial again
+          // unreadable file: run the trial again
         }
       }
       if (!rec.reused) {

@@ -16,7 +16,9 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +41,14 @@ struct SweepRecord {
 
 // number of worker threads for `jobs` (0 = all cores).
 int EffectiveJobs(int jobs);
+
+// the summary of a finished trial from the text of its record (<records>/<id>.json), if the record
+// can be reused for a trial with `params` (the record's "params"); nullopt if the text is not a
+// record as RunSweep writes it (a JSON object with "status" a string, "success" a bool, "labels" an
+// object of strings, and "reason" a string and "fell" a bool if present: what the experiment's
+// tables read), was written for other parameters, or ended with a status other than "ok" (the
+// trial is run again). Never throws.
+std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params);
 
 // runs every trial; `records` may be empty (no records, no reuse). A record in `records` is reused
 // only if its trial ended with status "ok" and it was written for the same parameters: the trial

@@ -5,7 +5,8 @@
 # crash, a hang (one input over 10 s), an out-of-memory or a leak; the input that did it is kept in
 # build-fuzz/artifacts/<name>/ and the log's tail is printed.
 #   usage: scripts/fuzz.sh SECONDS [NAME ...]      (NAME: config, param, model_file, record)
-# Environment: JOBS (build jobs, default 2), BUILD_FUZZ (build folder, default build-fuzz).
+# Environment: JOBS (build jobs, default 2), BUILD_FUZZ (build folder, default build-fuzz),
+# FUZZ_SEED (libFuzzer's -seed; default 0, a new random seed each run; CI uses 1).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:?usage: scripts/fuzz.sh SECONDS [NAME ...]}
@@ -36,7 +37,7 @@ for n in "${names[@]}"; do
   log="$build/artifacts/$n/fuzz.log"
   echo "== ${n}_fuzz: ${seconds} s, $(ls "$scratch/$n/corpus" | wc -l) seeds"
   if (cd "$scratch/$n" && "$build/${n}_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 \
-        -timeout=10 -print_final_stats=1 -artifact_prefix="$build/artifacts/$n/" corpus) \
+        -timeout=10 -seed="${FUZZ_SEED:-0}" -print_final_stats=1 -artifact_prefix="$build/artifacts/$n/" corpus) \
         >"$log" 2>&1; then
     grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb)|^#[0-9]+ *DONE' "$log" | tr '\n' ' '
     echo "corpus $(ls "$scratch/$n/corpus" | wc -l) inputs; ok"

@@ -15,6 +15,7 @@ packages=(
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   liblodepng-dev libosmesa6-dev
   ffmpeg python3-matplotlib python3-venv clang-format
+  clang libclang-rt-14-dev
 )
 
 missing=()

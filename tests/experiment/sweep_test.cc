@@ -8,6 +8,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/io/files.h"
 #include "sarnwalk/version.h"
 
 namespace sarnwalk::experiment {
@@ -194,6 +195,36 @@ TEST(Sweep, ARecordThatCannotBeWrittenIsAnErrorNotACrash) {
       EXPECT_NE(std::string(e.what()).find("rough_2.json"), std::string::npos) << e.what();
     }
   }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sarnwalk::experiment
+
+namespace sarnwalk::experiment {
+namespace {
+
+// a second sweep on a records folder in use fails at once (two experiments on one --out used to
+// mix their records); the temporary files a killed sweep left are removed.
+TEST(Sweep, ARecordsFolderIsLockedAndStaleTemporariesAreRemoved) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_sweep_lock";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  io::WriteFileAtomic(dir / "rough_1.json.tmp.12345", "half a record");
+  {
+    const io::DirectoryLock other(dir);  // as another process would hold it
+    try {
+      RunSweep(Plan(), Robot(), 2, dir);
+      ADD_FAILURE() << "the sweep ran in a folder in use";
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find("is in use by another sarnwalk"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "rough_1.json"));
+  }
+  RunSweep(Plan(), Robot(), 2, dir);
+  EXPECT_TRUE(std::filesystem::exists(dir / "rough_1.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "rough_1.json.tmp.12345"));
   std::filesystem::remove_all(dir);
 }
 

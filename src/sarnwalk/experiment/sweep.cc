@@ -72,7 +72,12 @@ int EffectiveJobs(int jobs) {
 std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
                                   int jobs, const std::filesystem::path& records,
                                   const std::function<void(int, int)>& progress) {
-  if (!records.empty()) io::RequireWritableDirectory(records);
+  std::unique_ptr<io::DirectoryLock> folder_lock;  // one sweep at a time in a records folder
+  if (!records.empty()) {
+    io::RequireWritableDirectory(records);
+    folder_lock = std::make_unique<io::DirectoryLock>(records);
+    folder_lock->RemoveStaleTemporaries();
+  }
   std::vector<SweepRecord> out(trials.size());
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};

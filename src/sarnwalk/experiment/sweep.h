@@ -6,6 +6,9 @@
 //     trial.h SummaryJson, plus the id and its labels);
 //   - a failed trial (bad parameters, instability, fall) is recorded with its status and reason,
 //     never re-raised; the other trials go on;
+//   - one sweep at a time uses a records folder: it is locked (records/.lock) for the whole sweep,
+//     a second sweep on it fails at once with a UserError, and temporary files a killed sweep
+//     left there are removed;
 //   - a record that cannot be written is an error of the sweep, not of the trial: the records
 //     folder is checked before the first trial, and a later write failure stops the workers and is
 //     raised (UserError) in the calling thread;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -76,6 +77,34 @@ void RequireCreatableDirectory(const std::filesystem::path& dir) {
     throw UserError("cannot create the output folder '" + dir.string() + "': '" +
                     existing.string() + "' is not writable");
   }
+}
+
+DirectoryLock::DirectoryLock(const std::filesystem::path& dir) : dir_(dir) {
+  const std::filesystem::path lock = dir / ".lock";
+  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw UserError("cannot create the lock file '" + lock.string() + "'");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw UserError("'" + dir.string() + "' is in use by another sarnwalk (it holds '" +
+                    lock.string() + "'); wait for it, or use another output folder");
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
+
+int DirectoryLock::RemoveStaleTemporaries() const {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file(ec) && name.find(".tmp.") != std::string::npos) {
+      removed += std::filesystem::remove(entry.path(), ec) ? 1 : 0;
+    }
+  }
+  return removed;
 }
 
 std::string ReadFile(const std::filesystem::path& path) {

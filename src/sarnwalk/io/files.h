@@ -22,6 +22,24 @@ void RequireWritableDirectory(const std::filesystem::path& dir);
 // reason if not. For refusing an output folder before any input is acted on.
 void RequireCreatableDirectory(const std::filesystem::path& dir);
 
+// an exclusive lock on the folder `dir` (flock on dir/.lock, created if needed), held until the
+// object is destroyed; throws UserError at once if another process (or another lock object)
+// holds it. While it is held, no other sarnwalk writes in `dir`, so temporary files there
+// ("*.tmp.<pid>", left by a killed run) are stale: RemoveStaleTemporaries deletes them.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::filesystem::path& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+  // deletes the temporary files WriteFileAtomic leaves when killed; returns how many.
+  int RemoveStaleTemporaries() const;
+
+ private:
+  std::filesystem::path dir_;
+  int fd_ = -1;
+};
+
 // reads a whole file; throws UserError naming the path if it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 

@@ -78,6 +78,13 @@ add_executable(sarnwalk ${_cli_src})
 target_compile_options(sarnwalk PRIVATE ${SARNWALK_WARNINGS})
 target_link_libraries(sarnwalk PRIVATE sarnwalk_experiment sarnwalk_io CLI11::CLI11)
 
+# cmake --install build --prefix P: P/bin/sarnwalk (its RPATH keeps the venv's libmujoco) and its
+# files in P/share/sarnwalk (io/files.h looks there), so it runs from any folder
+set_target_properties(sarnwalk PROPERTIES INSTALL_RPATH "${SARNWALK_MUJOCO_LIBDIR}")
+install(TARGETS sarnwalk RUNTIME DESTINATION bin)
+install(DIRECTORY models configs DESTINATION share/sarnwalk)
+install(PROGRAMS tools/plot_experiment.py tools/plot_training.py DESTINATION share/sarnwalk/tools)
+
 # Tests: tests/<module>/*_test.cc -> one executable per module, discovered by CTest.
 enable_testing()
 include(GoogleTest)
@@ -108,10 +115,17 @@ foreach(mod common neural reservoir forward_model control sim io experiment cli)
       target_compile_definitions(${mod}_tests PRIVATE
                                  SARNWALK_FAKE_MUJOCO_VERSION="$<TARGET_FILE:fake_mujoco_version>")
     endif()
+    # the tests' cached default models live in the build folder, not in the user's cache
     gtest_discover_tests(${mod}_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS ${mod})
+                         PROPERTIES LABELS ${mod}
+                         ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
   endif()
 endforeach()
+
+# the installed sarnwalk works from any folder (tests/install/install_test.sh)
+add_test(NAME Install.RunsFromAnyFolder
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.RunsFromAnyFolder PROPERTIES LABELS install)
 
 # Benchmarks: bench/*_bench.cc -> one Google Benchmark executable each.
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cc)

@@ -2,8 +2,9 @@
 # scripts/install-deps.sh from scripts/requirements.txt): the package ships libmujoco.so.<version>
 # and the C headers, so the C++ core and the Python front end run on one and the same MuJoCo.
 #
-# Defines the imported target mujoco::mujoco (the shared library, its include directory) and
-# SARNWALK_MUJOCO_VERSION. Executables that link it get the library's directory in their RPATH.
+# Defines the imported target mujoco::mujoco (the shared library, its include directory),
+# SARNWALK_MUJOCO_VERSION and SARNWALK_MUJOCO_LIBDIR. Executables that link it get the library's
+# directory in their build RPATH; the installed sarnwalk gets it as its INSTALL_RPATH.
 set(SARNWALK_VENV "${CMAKE_SOURCE_DIR}/.venv" CACHE PATH
     "the Python virtual environment that holds MuJoCo's official package")
 
@@ -38,6 +39,7 @@ math(EXPR _mj_major "${_mj_header} / 1000000")
 math(EXPR _mj_minor "(${_mj_header} / 1000) % 1000")
 math(EXPR _mj_patch "${_mj_header} % 1000")
 set(SARNWALK_MUJOCO_VERSION "${_mj_major}.${_mj_minor}.${_mj_patch}")
+get_filename_component(SARNWALK_MUJOCO_LIBDIR "${_mj_lib}" DIRECTORY)
 
 add_library(mujoco::mujoco SHARED IMPORTED)
 set_target_properties(mujoco::mujoco PROPERTIES

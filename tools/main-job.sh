@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The main job behind `make run`:
 #   1. train the six SARN forward models on flat ground (paper section 4.1) -> OUT/train
-#   2. make them the cached default models of `sarnwalk run` / `sarnwalk experiment`
-#   3. run every default course 10 times with the forward models and without (the control
+#   2. run every default course 10 times with the forward models and without (the control
 #      condition) -> OUT/behaviours, and print the table of successes and traverse times.
 set -euo pipefail
 bin=$1
@@ -14,12 +13,10 @@ python=/usr/bin/python3
 if "$python" tools/plot_training.py "$out/train" 2> /dev/null; then
   echo "wrote $out/train/training.png"
 fi
-mkdir -p runs/cache
-cp "$out/train/forward_models.txt" runs/cache/forward_models_sarn.txt
 
 echo
 echo "== every default course, 10 trials each, with the SARN forward models and without"
-"$bin" experiment behaviours --out "$out/behaviours"
+"$bin" experiment behaviours --model "$out/train/forward_models.txt" --out "$out/behaviours"
 echo
 echo "outputs: $out/train (forward_models.txt, training.csv, summary.json, training.png),"
 echo "         $out/behaviours (trials.csv, conditions.json, records/, plot.png)"

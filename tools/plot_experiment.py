@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots an experiment folder written by `sarnwalk experiment NAME --out DIR` into DIR/plot.png.
 
 elastic-terrain: mean success time (min) per elasticity with one-SD whiskers, one panel per forward

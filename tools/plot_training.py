@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots a training folder written by `sarnwalk train --out DIR` into DIR/training.png.
 
 Top: the efference copy (CTr premotor), the foot contact and the forward model's prediction of the

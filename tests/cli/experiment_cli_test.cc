@@ -57,6 +57,27 @@ TEST(ExperimentCli, UnstableTrialsMakeANonZeroExitAndAreListed) {
   std::filesystem::remove_all(dir);
 }
 
+// --model gives the forward models of a kind instead of the cached default ones (nothing trained)
+TEST(ExperimentCli, ModelFilesReplaceTheCachedDefaults) {
+  const std::string corpus = std::string(SARNWALK_SOURCE_DIR) + "/fuzz/corpus/model_file/";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("sarnwalk_experiment_model_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  auto r = RunCli("experiment elastic-terrain --trials 1 --duration 0.2 --no-plot --out " +
+                  dir.string() + " --model " + corpus + "sarn_units3.txt --model " + corpus +
+                  "adaptive_neuron.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("using sarn forward models " + corpus + "sarn_units3.txt"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("cached"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("training"), std::string::npos) << r.err;
+  r = RunCli("experiment behaviours --model " + corpus + "truncated.txt --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("truncated.txt: checksum mismatch"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
 // an output folder that cannot be written is refused before any model is loaded or trial run
 // (with two jobs it used to end in SIGABRT after the first trials).
 TEST(ExperimentCli, AnUnwritableOutputFolderIsRefusedFirst) {

@@ -204,7 +204,7 @@ TEST(RunCli, StrictIntegersBoundedSizesAndNothingWrittenBeforeARefusal) {
   r = RunCli("run flat --controller adaptive --param friction=99", "cd " + dir.string() + " &&");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("friction must be in [0.05, 5], got 99"), std::string::npos) << r.err;
-  EXPECT_TRUE(std::filesystem::is_empty(dir));  // no runs/cache trained first
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // nothing written here
   std::filesystem::remove_all(dir);
 }
 

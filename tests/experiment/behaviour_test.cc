@@ -1,8 +1,8 @@
 // Closed-loop behaviours of the adaptive controller in the real simulation (Dasgupta et al. 2015
 // section 4.2): the forward-model reflexes stay silent on flat ground, and the robot crosses the
 // gap course (0.15 m, then 0.11 m). Uses the cached SARN forward models of the default training run
-// (runs/cache/forward_models_sarn.txt below the test's working directory), training them first
-// (about 10 s) when there are none, as `sarnwalk run` does.
+// (model_cache.h; CTest points XDG_CACHE_HOME at build/test-cache), training them first (about
+// 10 s) when there are none, as `sarnwalk run` does.
 #include <gtest/gtest.h>
 
 #include <cstdio>

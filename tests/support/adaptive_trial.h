@@ -1,7 +1,8 @@
 #pragma once
 // Adaptive-controller trials for the behaviour tests: a course with its defaults
 // (experiment::TrialDefaultsFor), ending at the goal, with the cached default SARN forward models
-// (runs/cache below the test's working directory, trained first if missing) or without any.
+// (in $XDG_CACHE_HOME/sarnwalk, which CTest sets to build/test-cache; trained first if missing)
+// or without any.
 #include <gtest/gtest.h>
 
 #include <cstdio>

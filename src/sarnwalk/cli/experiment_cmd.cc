@@ -15,6 +15,7 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/experiments.h"
 #include "sarnwalk/experiment/model_cache.h"
+#include "sarnwalk/forward_model/model_file.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 
@@ -27,6 +28,7 @@ struct ExperimentArgs {
   std::string out;
   std::string format = "text";
   std::string robot = "models/amos2.xml";
+  std::vector<std::string> model_files;  // --model: trained forward models, one file per kind
   bool plot = true;
 };
 
@@ -69,6 +71,14 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   io::RequireCreatableDirectory(dir / "records");  // before any model is trained or trial run
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   std::map<std::string, std::shared_ptr<const forward_model::LegModels>> cache;
+  for (const auto& file : args.model_files) {  // the given models replace the cached defaults
+    auto given = std::make_shared<const forward_model::LegModels>(
+        forward_model::DeserializeLegModels(io::ReadFile(file), file));
+    const std::string kind((*given)[0]->name());
+    if (cache.count(kind)) throw UserError("--model: two files of " + kind + " forward models");
+    cache[kind] = given;
+    std::cerr << "using " << kind << " forward models " << file << "\n";
+  }
   const experiment::ModelProvider models = [&](const std::string& kind) {
     auto& m = cache[kind];
     if (!m) {
@@ -135,6 +145,11 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
+  sub->add_option("--model", args->model_files,
+                  "trained forward models (sarnwalk train) to use instead of the cached default "
+                  "ones, one file per kind (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
   sub->add_flag("!--no-plot", args->plot, "do not write plot.png");
   // trial parameters of every trial, on top of each course's defaults (no --show-config: a full
   // dump of one course's parameters would override the others' defaults when loaded back)

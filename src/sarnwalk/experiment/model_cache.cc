@@ -1,13 +1,33 @@
 #include "sarnwalk/experiment/model_cache.h"
 
+#include <cstdlib>
+
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/serial.h"
+#include "sarnwalk/io/config.h"
+#include "sarnwalk/version.h"
 #include "sarnwalk/forward_model/model_file.h"
 #include "sarnwalk/io/files.h"
 
 namespace sarnwalk::experiment {
 
-std::filesystem::path DefaultModelPath(const std::string& kind) {
-  return std::filesystem::path("runs") / "cache" / ("forward_models_" + kind + ".txt");
+std::filesystem::path CacheFolder() {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  if (xdg != nullptr && xdg[0] == '/') return std::filesystem::path(xdg) / "sarnwalk";
+  const char* home = std::getenv("HOME");
+  if (home != nullptr && home[0] == '/') {
+    return std::filesystem::path(home) / ".cache" / "sarnwalk";
+  }
+  throw UserError(
+      "no cache folder for the default forward models: set XDG_CACHE_HOME or HOME to an absolute "
+      "path, or give the models with --model FILE");
+}
+
+std::filesystem::path DefaultModelPath(const std::string& kind, const std::string& robot_xml) {
+  TrainingParams p;
+  p.forward_model = kind;
+  const std::string key_text = io::ToToml(Flatten(p)) + "\n" + robot_xml + "\n" + kVersion;
+  return CacheFolder() / ("forward_models_" + kind + "_" + HexU64(Fnv1a64(key_text)) + ".txt");
 }
 
 std::shared_ptr<const forward_model::LegModels> LoadOrTrainModels(
@@ -18,7 +38,7 @@ std::shared_ptr<const forward_model::LegModels> LoadOrTrainModels(
   };
   std::filesystem::path file = path;
   if (file.empty()) {
-    file = DefaultModelPath(kind);
+    file = DefaultModelPath(kind, robot_xml);
     if (!std::filesystem::exists(file)) {
       tell("no cached " + kind + " forward models at " + file.string() +
            ": training them first (sarnwalk train)");

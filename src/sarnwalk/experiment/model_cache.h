@@ -12,8 +12,15 @@
 
 namespace sarnwalk::experiment {
 
-// the cache file of the default training run of a model kind: runs/cache/forward_models_<kind>.txt.
-std::filesystem::path DefaultModelPath(const std::string& kind);
+// the folder of the cached default models: $XDG_CACHE_HOME/sarnwalk, else ~/.cache/sarnwalk
+// (both must be absolute); throws UserError if neither is set.
+std::filesystem::path CacheFolder();
+
+// the cache file of the default training run of a model kind for the robot model `robot_xml`:
+// CacheFolder()/forward_models_<kind>_<key>.txt, key = the FNV-1a hash of the default training
+// parameters (as TOML), the robot model text and the sarnwalk version, so that another training
+// setup, robot or release never reuses old models.
+std::filesystem::path DefaultModelPath(const std::string& kind, const std::string& robot_xml);
 
 // loads `path`; if `path` is empty, loads the default cache file of `kind`, training and writing it
 // first (with default TrainingParams) if it does not exist. `say` receives one line per action

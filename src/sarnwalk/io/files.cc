@@ -117,12 +117,17 @@ std::string ReadFile(const std::filesystem::path& path) {
 
 namespace {
 
-// `relative` below the parent of the executable's folder; empty if that cannot be made.
+// `relative` where sarnwalk's own files are: below the parent of the executable's folder (a build
+// folder in the source tree) if it is there, else below <that parent>/share/sarnwalk (an installed
+// sarnwalk, `cmake --install`); empty if it is in neither or the path is not relative.
 std::filesystem::path BesideExecutable(const std::filesystem::path& relative) {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec || !relative.is_relative()) return {};
-  return exe.parent_path().parent_path() / relative;
+  const std::filesystem::path root = exe.parent_path().parent_path();
+  if (std::filesystem::exists(root / relative, ec)) return root / relative;
+  const std::filesystem::path installed = root / "share" / "sarnwalk" / relative;
+  return std::filesystem::exists(installed, ec) ? installed : root / relative;
 }
 
 }  // namespace

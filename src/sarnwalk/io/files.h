@@ -45,13 +45,14 @@ std::string ReadFile(const std::filesystem::path& path);
 
 // a file of the source tree (models/amos2.xml, tools/...): `path` itself if it exists, else, for a
 // relative path, the same path below the parent of the executable's folder (a build folder inside
-// the source tree). `tried` (optional) gets the second place looked at. Empty if neither exists.
+// the source tree) or below its share/sarnwalk (an installed sarnwalk). `tried` (optional) gets the
+// place looked at last. Empty if none exists.
 std::filesystem::path FindProjectFile(const std::filesystem::path& path,
                                       std::filesystem::path* tried = nullptr);
 
 // a file that comes with sarnwalk and is run by it (tools/*.py): `relative` below the parent of the
-// executable's folder only, never in the working directory (a script there is not ours to run).
-// Empty if it is not there.
+// executable's folder or its share/sarnwalk only, never in the working directory (a script there
+// is not ours to run). Empty if it is not there.
 std::filesystem::path FindShippedFile(const std::filesystem::path& relative);
 
 // runs the program argv[0] (looked up on PATH if it has no '/') with the arguments argv[1..]

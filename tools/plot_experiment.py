@@ -50,8 +50,8 @@ def main(folder):
                    color=color, edgecolor="k")
         ax.set_xticks(range(len(courses)), courses)
         ax.set_ylabel("success rate")
-        ax.set_ylim(0, 1.05)
-        ax.legend(fontsize=8)
+        ax.set_ylim(0, 1.25)  # room above the bars for the legend
+        ax.legend(fontsize=8, loc="upper center", ncol=2)
     fig.tight_layout()
     fig.savefig(f"{folder}/plot.png", dpi=100)
 

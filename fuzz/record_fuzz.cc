@@ -4,7 +4,8 @@
 // ReusableRecord never throws: a record it cannot use means "run the trial again".
 //
 // Input: the record text. It is checked against fixed parameters and against its own "params" (if
-// it has any), so that the fuzzer reaches the reuse path without guessing a whole parameter set.
+// it has any), as it is and with its checksum repaired, so that the fuzzer reaches the reuse path
+// without guessing a whole parameter set or a hash.
 #include <optional>
 #include <string>
 
@@ -44,7 +45,12 @@ void Use(const std::string& text, const nlohmann::json& params) {
 extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, size_t size) {
   const std::string text(fuzz::Text(data, size));
   Use(text, nlohmann::json{{"course", "flat"}, {"seed", 1}});
-  const auto own = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (own.is_object() && own.contains("params")) Use(text, own["params"]);
+  auto own = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (own.is_object() && own.contains("params")) {
+    Use(text, own["params"]);
+    // with its checksum repaired, so that the checks behind the checksum are reached too
+    own["checksum"] = experiment::RecordChecksum(own);
+    Use(own.dump(), own["params"]);
+  }
   return 0;
 }

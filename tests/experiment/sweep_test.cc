@@ -35,11 +35,20 @@ std::vector<SweepTrial> Plan() {
   return plan;
 }
 
-// the summary without the wall-clock fields
+// the summary without the wall-clock fields (and the checksum, which covers them)
 nlohmann::json Reproducible(nlohmann::json j) {
   j.erase("wall_time_s");
   j.erase("realtime_factor");
+  j.erase("checksum");
   return j;
+}
+
+// the record text with the checksum RunSweep gives it (texts that are no JSON object unchanged)
+std::string Checksummed(const std::string& text) {
+  auto j = nlohmann::json::parse(text, nullptr, false);
+  if (!j.is_object()) return text;
+  j["checksum"] = RecordChecksum(j);
+  return j.dump();
 }
 
 TEST(Sweep, ResultsDoNotDependOnTheNumberOfJobs) {
@@ -101,10 +110,14 @@ TEST(Sweep, OnlyARecordAsTheSweepWritesItIsReused) {
   const std::string good =
       R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true,
           "labels": {"course": "flat"}, "reason": "", "fell": false, "traverse_time_s": 12.5})";
-  const auto reused = ReusableRecord(good, params);
+  const auto reused = ReusableRecord(Checksummed(good), params);
   ASSERT_TRUE(reused.has_value());
+  EXPECT_FALSE(ReusableRecord(good, params));  // no checksum
+  std::string edited = Checksummed(good);
+  edited.replace(edited.find("12.5"), 4, "11.5");
+  EXPECT_FALSE(ReusableRecord(edited, params));  // the checksum no longer matches
   EXPECT_EQ((*reused)["traverse_time_s"], 12.5);
-  EXPECT_FALSE(ReusableRecord(good, {{"course", "flat"}, {"seed", 2}}));  // another trial
+  EXPECT_FALSE(ReusableRecord(Checksummed(good), {{"course", "flat"}, {"seed", 2}}));  // another trial
   for (const char* bad : {
            R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true})",
            R"({"params": {"course": "flat", "seed": 1}, "status": 1, "success": true, "labels": {}})",
@@ -113,7 +126,7 @@ TEST(Sweep, OnlyARecordAsTheSweepWritesItIsReused) {
            R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "reason": 0})",
            R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "fell": 0})",
            R"([{"params": {"course": "flat", "seed": 1}}])", R"({"params": )", ""}) {
-    EXPECT_FALSE(ReusableRecord(bad, params)) << bad;
+    EXPECT_FALSE(ReusableRecord(Checksummed(bad), params)) << bad;
   }
   // what the tables make of a reused record
   ExperimentResult result;

@@ -58,6 +58,7 @@ void Run(const RunArgs& args, Context& ctx) {
   experiment::TrialParams p = experiment::TrialDefaultsFor(args.course);
   io::Configure(p, args.config.file, EffectiveSets(args.config));
   if (ShowConfig(args.config, p)) return;
+  if (!args.out.empty()) io::RequireCreatableDirectory(args.out);
   p.course = args.course;
   p.course_params = args.params;
   p.record_series = !args.out.empty();

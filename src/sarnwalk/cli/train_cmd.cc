@@ -30,6 +30,8 @@ void Train(const TrainArgs& args, Context& ctx) {
   experiment::TrainingParams p;
   io::Configure(p, args.config.file, EffectiveSets(args.config));
   if (ShowConfig(args.config, p)) return;
+  experiment::ValidateTraining(p);
+  io::RequireCreatableDirectory(args.out);  // before the walk, not after it
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   experiment::TrainingProgress progress;

@@ -42,6 +42,12 @@ nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
 
 }  // namespace
 
+std::string RecordChecksum(const nlohmann::json& record) {
+  nlohmann::json rest = record;
+  if (rest.is_object()) rest.erase("checksum");
+  return HexU64(Fnv1a64(rest.dump()));
+}
+
 std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params) {
   auto old = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!old.is_object()) return std::nullopt;
@@ -59,6 +65,7 @@ std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohma
   for (const auto& [name, value] : old["labels"].items()) {
     if (!value.is_string()) return std::nullopt;
   }
+  if (!old.contains("checksum") || old["checksum"] != RecordChecksum(old)) return std::nullopt;
   if (!old.contains("params") || old["params"] != params) return std::nullopt;
   if (old["status"] != "ok") return std::nullopt;  // an error or unstable trial is run again
   return old;
@@ -124,6 +131,7 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
         rec.summary["id"] = t.id;
         rec.summary["labels"] = t.labels;
         rec.summary["params"] = params;
+        rec.summary["checksum"] = RecordChecksum(rec.summary);
         if (!file.empty()) io::WriteFileAtomic(file, rec.summary.dump(1) + "\n");
       }
       const int d = ++done;

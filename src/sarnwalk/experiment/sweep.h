@@ -47,11 +47,15 @@ int EffectiveJobs(int jobs);
 
 // the summary of a finished trial from the text of its record (<records>/<id>.json), if the record
 // can be reused for a trial with `params` (the record's "params"); nullopt if the text is not a
-// record as RunSweep writes it (a JSON object with "status" a string, "success" a bool, "labels" an
-// object of strings, and "reason" a string and "fell" a bool if present: what the experiment's
-// tables read), was written for other parameters, or ended with a status other than "ok" (the
-// trial is run again). Never throws.
+// record as RunSweep writes it (a JSON object whose "checksum" matches its text, with "status" a
+// string, "success" a bool, "labels" an object of strings, and "reason" a string and "fell" a bool
+// if present: what the experiment's tables read), was written for other parameters, or ended with
+// a status other than "ok" (the trial is run again). Never throws.
 std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params);
+
+// the FNV-1a hash (hex) of a record's compact JSON text without its "checksum" field: each record
+// carries it, and a record whose text no longer matches it (edited, damaged) is not reused.
+std::string RecordChecksum(const nlohmann::json& record);
 
 // runs every trial; `records` may be empty (no records, no reuse). A record in `records` is reused
 // only if its trial ended with status "ok" and it was written for the same parameters: the trial

@@ -34,6 +34,8 @@ const std::vector<BadInput>& Cases() {
       {"run flat --controller adaptive --param friction=99", "friction must be in [0.05, 5]"},
       {"run flat --controller adaptive --model missing.txt", "cannot read file 'missing.txt'"},
       {"run flat --set sim.control_period=1 --set sim.substeps=1", "use substeps >= 100"},
+      {"run rough --param size=20 --param cell=0.02 --param plateau=0.05",
+       "vertex-plateau comparisons, more than 1000000000"},
       {"cpg --gait wave --steps 0x10", "--steps: expects a decimal integer in [0, 1000000]"},
       {"cpg --gait wave --steps 100000000", "--steps: must be in [0, 1000000]"},
       {"train --out out --set sarn.sarn.reservoir.units=0",

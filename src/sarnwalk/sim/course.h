@@ -54,6 +54,9 @@ class Course {
   virtual std::vector<FieldRef> Fields() = 0;
   // the world for the current parameters; `seed` drives random terrain (ignored by fixed ones).
   virtual CourseWorld Build(std::uint64_t seed) const = 0;
+  // checks what the single ranges cannot (e.g. the rough course's amount of work); throws
+  // UserError naming the values. MakeCourse calls it.
+  virtual void CheckTogether() const {}
 };
 
 // a course made of a Params struct (with Visit) and a build function.
@@ -67,6 +70,9 @@ class ParamCourse final : public Course {
   std::string_view doc() const override { return doc_; }
   std::vector<FieldRef> Fields() override { return Flatten(params_); }
   CourseWorld Build(std::uint64_t seed) const override { return build_(params_, seed); }
+  void CheckTogether() const override {
+    if constexpr (requires { params_.CheckTogether(); }) params_.CheckTogether();
+  }
   P& params() { return params_; }
 
  private:

@@ -37,6 +37,7 @@ std::unique_ptr<Course> MakeCourse(std::string_view name, const std::vector<std:
   try {
     for (const auto& p : params) ApplyAssignment(fields, p);
     CheckFields(fields);
+    course->CheckTogether();
   } catch (const UserError& e) {
     throw UserError("course '" + std::string(name) + "': " + e.what());
   }

@@ -110,6 +110,12 @@ TEST(SerializeTest, CorruptOrMismatchedFilesAreUserErrors) {
   const size_t row = bad_number.find('\n', bad_number.find("vector reservoir.a ")) + 1;
   bad_number.insert(row, "zz");
   ExpectContains(Reseal(bad_number), "expected a hexadecimal floating-point number");
+  // a matrix larger than the file could hold is refused before its memory is taken (1000000 x
+  // 1000000 used to ask for 8 TB once the checksum was valid)
+  std::string huge = text;
+  const size_t header = huge.find("matrix reservoir.w_in ");
+  huge.replace(header, huge.find('\n', header) - header, "matrix reservoir.w_in 1000000 1000000");
+  ExpectContains(Reseal(huge), "1000000 x 1000000 values declared, more than the rest of the file");
 }
 
 TEST(SerializeTest, SarnBundlesReservoirAndReadout) {

@@ -80,6 +80,9 @@ class Parser {
  public:
   Parser(std::string_view text, std::string_view source) : text_(text), source_(source) {}
 
+  // bytes not yet read
+  size_t remaining() const { return pos_ < text_.size() ? text_.size() - pos_ : 0; }
+
   [[noreturn]] void Fail(const std::string& what) const {
     throw UserError(std::string(source_) + ":" + std::to_string(line_no_) + ": " + what);
   }
@@ -248,6 +251,12 @@ Sarn DeserializeSarn(std::string_view text, std::string_view source) {
       const std::string name(tok[1]);
       const long long rows = p.Integer(tok[2], 0, 1000000);
       const long long cols = is_matrix ? p.Integer(tok[3], 0, 1000000) : 1;
+      // each value takes at least two bytes ("x "): a size the rest of the file cannot hold is
+      // refused before its memory is taken
+      if (rows * cols > static_cast<long long>(p.remaining() / 2)) {
+        p.Fail(name + ": " + std::to_string(rows) + " x " + std::to_string(cols) +
+               " values declared, more than the rest of the file holds");
+      }
       Eigen::MatrixXd m(rows, cols);
       const long long lines = is_matrix ? rows : 1;
       const long long per_line = is_matrix ? cols : rows;

@@ -13,6 +13,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/rng.h"
+#include "sarnwalk/control/adaptive_controller.h"
 #include "sarnwalk/control/controller.h"
 #include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/io/config.h"
@@ -111,11 +112,14 @@ void ValidateTrial(const TrialParams& params) {
   Validate(copy);
   sim::MakeCourse(params.course, params.course_params);
   // forward models not yet loaded (the caller loads or trains them after this check): everything
-  // else of the controller is checked now, with the control condition's
-  if (copy.controller == "adaptive" && copy.forward_model != "none" && !copy.models) {
-    copy.forward_model = "none";
-  }
-  control::MakeController(copy.controller, ControllerConfigOf(copy));
+  // else of the controller is checked now, with the control condition's, and the gait must be one
+  // the models are trained for
+  const bool models_later = copy.controller == "adaptive" && copy.forward_model != "none" &&
+                            !copy.models;
+  if (models_later) copy.forward_model = "none";
+  const control::ControllerConfig config = ControllerConfigOf(copy);
+  control::MakeController(copy.controller, config);
+  if (models_later) control::GaitSlot(config.gait);
 }
 
 TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,

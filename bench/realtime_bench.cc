@@ -13,9 +13,10 @@
 //   rtf_loop   simulated s / wall s of the closed loop alone (first to last tick)
 //   rtf_bare   simulated s / wall s of the bare MuJoCo loop
 //   overhead   rtf_bare / rtf_loop - 1: what the controller, reservoirs and bookkeeping add
+//              (and the recording hook's copy of qpos each tick, so it errs on the high side)
 //   dist_m     how far the trial walked (a change of the physics shows here)
 // Each arm is timed `repeats` times, alternating, and its fastest time kept.
-// Targets (issue 13): flat rtf_trial >= 150, stairs >= 120, overhead <= 3 %.
+// Targets: flat rtf_trial >= 150, stairs >= 120, overhead <= 3 % (docs/mujoco.md has the results).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 <!--
   AMOS II v2 with backbone joint (useBack=1), for MuJoCo 4 (the official package, cmake/mujoco.cmake).
   Dimensions, masses, joint ranges and sensor placements follow the lpzrobots model
-  (shared/reference/robot-model.md, sections 1-4); units are m, kg, degrees (compiler angle="degree").
+  (the numbers are given below where they are used); units are m, kg, degrees (compiler angle="degree").
 
   Frames. The trunk frame of the reference (origin at the 0.43 m trunk centre, x forward, y left, z up)
   is split into two bodies:

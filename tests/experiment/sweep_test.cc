@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/robot.h"
+#include "support/user_error.h"
 
 #include <filesystem>
 
@@ -184,11 +185,6 @@ TEST(Experiments, TheTrialsCsvGivesEveryFailureAReason) {
       << csv;
 }
 
-}  // namespace
-}  // namespace sarnwalk::experiment
-
-namespace sarnwalk::experiment {
-namespace {
 
 // a records folder that cannot be made is refused before the first trial; a record that cannot be
 // written (here: its path is a folder) stops the sweep with a UserError in the calling thread,
@@ -201,21 +197,13 @@ TEST(Sweep, ARecordThatCannotBeWrittenIsAnErrorNotACrash) {
   EXPECT_THROW(RunSweep(Plan(), Robot(), 2, dir / "a_file" / "records"), UserError);
   std::filesystem::create_directories(dir / "records" / "rough_2.json");  // a folder in the way
   for (int jobs : {1, 2}) {
-    try {
-      RunSweep(Plan(), Robot(), jobs, dir / "records");
-      ADD_FAILURE() << "no error with " << jobs << " jobs";
-    } catch (const UserError& e) {
-      EXPECT_NE(std::string(e.what()).find("rough_2.json"), std::string::npos) << e.what();
-    }
+    const std::string error =
+        testing::ErrorOf([&] { RunSweep(Plan(), Robot(), jobs, dir / "records"); });
+    EXPECT_NE(error.find("rough_2.json"), std::string::npos) << jobs << " jobs: '" << error << "'";
   }
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace sarnwalk::experiment
-
-namespace sarnwalk::experiment {
-namespace {
 
 // a second sweep on a records folder in use fails at once (two experiments on one --out used to
 // mix their records); the temporary files a killed sweep left are removed.
@@ -226,13 +214,8 @@ TEST(Sweep, ARecordsFolderIsLockedAndStaleTemporariesAreRemoved) {
   io::WriteFileAtomic(dir / "rough_1.json.tmp.12345", "half a record");
   {
     const io::DirectoryLock other(dir);  // as another process would hold it
-    try {
-      RunSweep(Plan(), Robot(), 2, dir);
-      ADD_FAILURE() << "the sweep ran in a folder in use";
-    } catch (const UserError& e) {
-      EXPECT_NE(std::string(e.what()).find("is in use by another sarnwalk"), std::string::npos)
-          << e.what();
-    }
+    const std::string error = testing::ErrorOf([&] { RunSweep(Plan(), Robot(), 2, dir); });
+    EXPECT_NE(error.find("is in use by another sarnwalk"), std::string::npos) << error;
     EXPECT_FALSE(std::filesystem::exists(dir / "rough_1.json"));
   }
   RunSweep(Plan(), Robot(), 2, dir);

@@ -1,7 +1,7 @@
 #pragma once
 // Searching, elevation and backbone-joint control driven by the forward models' prediction error
 // (Dasgupta et al. 2015 section 4.2, eq. 8, Figs. 6-8; Manoonpong et al. 2013; Goldschmidt et al.
-// 2014; reference controller.md sections 5-6).
+// 2014; the three rules of the original controllers are written out in full below).
 //
 // Per leg and tick, with the forward model's expected contact RF and the real contact FC (both in
 // [0, 1], 1 = ground contact) and the leg's phase read from its efference copy (stance while the
@@ -66,9 +66,9 @@
 // models, default dead-band, and `rule_adaptive_neuron` for the adaptive-neuron models, default
 // manoonpong2013):
 //   dead-band (for the SARN models, above): the raw contact, a dead band d0, a threshold theta_s.
-//     Silent on flat ground, unlike the two original rules below (issue 5's flat-walking test).
+//     Silent on flat ground, unlike the two original rules below (Behaviour tests, flat walking).
 //   manoonpong2013 (for the adaptive-neuron models: the rule of the controller they come from,
-//   Manoonpong et al. 2013, reference controller.md 5.2-5.3, P-EACH `switchon_less_reflexes`),
+//   Manoonpong et al. 2013, its controller's `switchon_less_reflexes` path),
 //   in the original's units e = f - o_f in [-2, 2], f the low-passed foot signal:
 //     f(t) = a (1 - 2 FC(t)) + (1 - a) f(t-1),  a = an_foot_filter = 0.2 (the model's own
 //     preprocessing, forward_model::LowPassFootSignal)
@@ -84,7 +84,7 @@
 //     With the filter's lag E passes 0.7 after nearly every lift-off (the foot signal still says
 //     "contact" once the model says "swing"), so this elevator acts in most swings on flat ground.
 //   dasgupta2015 (the error path of the authors' reservoir controller for this paper, P-ONE
-//   `option_fmodel = 6`, reference controller.md 5.4), in the same units:
+//   `option_fmodel = 6`), in the same units:
 //     f(t) as above; p(t) = a (1 - 2 RF(t)) + (1 - a) p(t-1): the prediction through the same
 //     low-pass (the authors' ESN learned f itself; sarnwalk's SARN predicts the contact, eq. 8, so
 //     the filter is applied to its prediction), e = f - p = 2 LP(Delta)

@@ -130,7 +130,7 @@ std::vector<std::string> WithCourseParams(const std::vector<std::string>& condit
 
 const std::vector<ExperimentEntry>& ExperimentRegistry() {
   static const std::vector<ExperimentEntry> kExperiments = {
-      {"behaviours", "every default course with the SARN forward models and without (issue 5)",
+      {"behaviours", "every default course with the SARN forward models and without",
        {"course", "forward_model"}, &PlanBehaviours},
       {"elastic-terrain",
        "uneven terrain at elasticity 1, 5, 10: SARN vs adaptive-neuron forward models (Fig. 9)",

@@ -5,7 +5,7 @@
 //                    of the authors' gap simulation ("gap-0.24", where the trunk alone no longer
 //                    bridges it) and a 0.10 m obstacle ("obstacle-0.10"), N trials each
 //                    (seeds 1..N), with the SARN forward models and with none (the control
-//                    condition: the same CPG network, no forward-model reflexes); issue 5.
+//                    condition: the same CPG network, no forward-model reflexes).
 //   elastic-terrain  uneven terrain with 0.08 m blocks at elasticity 1, 5 and 10, tetrapod gait,
 //                    N trials each with the SARN and the adaptive-neuron forward models
 //                    (paper Fig. 9); success time = time to cross the uneven region.

@@ -23,9 +23,14 @@ std::filesystem::path CacheFolder() {
       "path, or give the models with --model FILE");
 }
 
-std::filesystem::path DefaultModelPath(const std::string& kind, const std::string& robot_xml) {
+TrainingParams DefaultTrainingParams(const std::string& kind) {
   TrainingParams p;
   p.forward_model = kind;
+  return p;
+}
+
+std::filesystem::path DefaultModelPath(const std::string& kind, const std::string& robot_xml) {
+  TrainingParams p = DefaultTrainingParams(kind);
   const std::string key_text = io::ToToml(Flatten(p)) + "\n" + robot_xml + "\n" + kVersion;
   return CacheFolder() / ("forward_models_" + kind + "_" + HexU64(Fnv1a64(key_text)) + ".txt");
 }
@@ -42,9 +47,7 @@ std::shared_ptr<const forward_model::LegModels> LoadOrTrainModels(
     if (!std::filesystem::exists(file)) {
       tell("no cached " + kind + " forward models at " + file.string() +
            ": training them first (sarnwalk train)");
-      TrainingParams p;
-      p.forward_model = kind;
-      TrainingResult r = TrainForwardModels(p, robot_xml, progress);
+      TrainingResult r = TrainForwardModels(DefaultTrainingParams(kind), robot_xml, progress);
       if (r.status != "ok") throw UserError("training the forward models failed: " + r.reason);
       io::WriteFileAtomic(file, forward_model::SerializeLegModels(r.models));
       tell("wrote " + file.string());

@@ -16,6 +16,9 @@ namespace sarnwalk::experiment {
 // (both must be absolute); throws UserError if neither is set.
 std::filesystem::path CacheFolder();
 
+// the parameters of the default training run of a model kind: the defaults, forward_model = kind.
+TrainingParams DefaultTrainingParams(const std::string& kind);
+
 // the cache file of the default training run of a model kind for the robot model `robot_xml`:
 // CacheFolder()/forward_models_<kind>_<key>.txt, key = the FNV-1a hash of the default training
 // parameters (as TOML), the robot model text and the sarnwalk version, so that another training

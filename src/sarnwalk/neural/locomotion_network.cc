@@ -4,6 +4,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/params.h"
+#include "sarnwalk/neural/premotor.h"
 
 namespace sarnwalk::neural {
 
@@ -17,11 +18,16 @@ Direction ParseDirection(std::string_view name) {
 
 std::array<double, 2> VrnInputs(Direction d) {
   switch (d) {
-    case Direction::kForward: return {-1.0, -1.0};
-    case Direction::kBackward: return {1.0, 1.0};
-    case Direction::kLeft: return {1.0, -1.0};
-    case Direction::kRight: return {-1.0, 1.0};
-    case Direction::kCount: break;
+    case Direction::kForward:
+      return {-1.0, -1.0};
+    case Direction::kBackward:
+      return {1.0, 1.0};
+    case Direction::kLeft:
+      return {1.0, -1.0};
+    case Direction::kRight:
+      return {-1.0, 1.0};
+    case Direction::kCount:
+      break;
   }
   return {-1.0, -1.0};
 }
@@ -41,7 +47,8 @@ void LocomotionNetwork::Reset() {
   vrn_left_ = VrnState{};
   vrn_right_ = VrnState{};
   SetDirection(ParseDirection(params_.direction));
-  for (DelayLine* line : {&tc_left_line_, &tc_right_line_, &ctr_line_, &fti_line_, &fti_mid_line_}) {
+  for (DelayLine* line :
+       {&tc_left_line_, &tc_right_line_, &ctr_line_, &fti_line_, &fti_mid_line_}) {
     line->Clear();
   }
   ctr_prev_delayed_.fill(0.0);
@@ -73,12 +80,12 @@ const MotorCommand& LocomotionNetwork::Step(const LegAdaptation& adaptation) {
   const double y10 = psn_.y[10], y11 = psn_.y[11];
   neural::Step(vrn_left_, y11, i3_);
   neural::Step(vrn_right_, y11, i4_);
-  // 5. premotor source neurons (hind legs)
-  tc_right_line_.Push(std::tanh(-2.5 * vrn_right_.v));
-  tc_left_line_.Push(std::tanh(-2.5 * vrn_left_.v));
-  ctr_line_.Push(std::tanh(5.0 * y11 - 0.5));
-  fti_line_.Push(std::tanh(-5.0 * y11 - 0.5));
-  fti_mid_line_.Push(std::tanh(5.0 * y10 - 0.5));
+  // 5. premotor source neurons (hind legs, premotor.h)
+  tc_right_line_.Push(std::tanh(kTcSourceWeight * vrn_right_.v));
+  tc_left_line_.Push(std::tanh(kTcSourceWeight * vrn_left_.v));
+  ctr_line_.Push(std::tanh(kCtrSourceWeight * y11 + kSourceBias));
+  fti_line_.Push(std::tanh(kFtiSourceWeight * y11 + kSourceBias));
+  fti_mid_line_.Push(std::tanh(kFtiMiddleSourceWeight * y10 + kSourceBias));
   // 6. delay lines, CTr swing-only post-processing, FTi gains
   Premotor pm;
   for (int i = 0; i < kNumLegs; ++i) {
@@ -90,9 +97,15 @@ const MotorCommand& LocomotionNetwork::Step(const LegAdaptation& adaptation) {
     ctr_prev_delayed_[i] = ctr;
     const double side_input = left ? i3_ : i4_;
     switch (LegPosition(leg)) {
-      case 0: pm.fti[i] = -1.5 * (-side_input) * fti_line_.At(kFtiDelay[i]); break;
-      case 1: pm.fti[i] = -1.2 * fti_mid_line_.At(kFtiDelay[i]); break;
-      default: pm.fti[i] = 1.5 * (-side_input) * fti_line_.At(kFtiDelay[i]); break;
+      case 0:
+        pm.fti[i] = kFtiFrontGain * (-side_input) * fti_line_.At(kFtiDelay[i]);
+        break;
+      case 1:
+        pm.fti[i] = kFtiMiddleGain * fti_mid_line_.At(kFtiDelay[i]);
+        break;
+      default:
+        pm.fti[i] = kFtiHindGain * (-side_input) * fti_line_.At(kFtiDelay[i]);
+        break;
     }
   }
   // 7. motor mapping

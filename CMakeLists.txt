@@ -39,7 +39,7 @@ find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/sarnwalk/version.h @ONLY)
 
 # One static library per module under src/sarnwalk/<module>/ (sources found by glob; a module
-# with no .cc yet is header-only). Dependencies follow ARCHITECTURE.md: arrows point one way.
+# with no .cc yet is header-only). Dependencies point one way (docs/architecture.md).
 function(sarnwalk_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sarnwalk/${name}/*.cc)

@@ -3,7 +3,7 @@
   Dimensions, masses, joint ranges and sensor placements follow the lpzrobots model
   (the numbers are given below where they are used); units are m, kg, degrees (compiler angle="degree").
 
-  Frames. The trunk frame of the reference (origin at the 0.43 m trunk centre, x forward, y left, z up)
+  Frames. The trunk frame of lpzrobots (origin at the 0.43 m trunk centre, x forward, y left, z up)
   is split into two bodies:
     rear   root body with the freejoint; frame at the rear-box centre (trunk x = -0.06).
            Box 0.31 x 0.07 x 0.065, 2.1628 kg. Carries the middle and hind legs.
@@ -15,11 +15,11 @@
 
   Legs. Each leg is a chain coxa (TC, vertical hinge, 0.035 m) -> femur (CTr, horizontal hinge along
   the body axis, 0.060 m) -> tibia (FTi, parallel to CTr) -> foot. Segments are capsules centred
-  between their joints, as in lpzrobots. The foot is RIGID: a welded body (no slider; the reference's
-  2 mm preloaded foot spring only yields above ~38 N, robot-model.md 3.4) holding a capsule of radius
+  between their joints, as in lpzrobots. The foot is RIGID: a welded body (no slider; lpzrobots'
+  2 mm foot spring is preloaded to ~38 N and so only yields on impacts) holding a capsule of radius
   0.015 centred 0.100 m from the FTi axis, so the foot tip is 0.1215 m from FTi and the CTr -> tip
   distance of a straight leg is 0.1815 m. The shoulder capsule is a fixed geom on the trunk body with
-  zero mass (lpzrobots silently drops the shoulder mass, robot-model.md 7.1).
+  zero mass (lpzrobots silently drops the shoulder mass: its shoulder geom has no body of its own).
   Masses: coxa, femur, tibia 0.19205 kg each, foot 0.04043 kg; total 3.0 + 6 * 0.61658 = 6.6995 kg.
   Inertias follow from uniform-density geoms (inertiafromgeom).
 
@@ -33,8 +33,8 @@
   so the normalized joint angle (SensorFrame::joint_angle) is a linear function of q.
 
   Actuators. One `motor` per joint (gear 1, ctrl = torque in N m), named like the AMOS II motors.
-  Their torque is computed in C++ each physics step by the servo model of sim/servo.h (the
-  reference's velocity servo with tanh torque cap, in an equivalent spring + implicit-damping form):
+  Their torque is computed in C++ each physics step by the servo model of sim/servo.h
+  (lpzrobots' velocity servo with tanh torque cap, in an equivalent spring + implicit-damping form):
   the actuator gives the spring torque P tanh(2e/range), and the servo sets each joint's damping
   (its velocity loop, integrated implicitly by MuJoCo's Euler integrator) every physics step and the
   FTi frictionloss at load time; damping and frictionloss in this file are therefore 0.
@@ -52,9 +52,9 @@
                       to the right), range 0.40 m (cutoff).
     <R0..L2>_ir       rangefinders on the front face of each tibia, 0.064 m from FTi, pointing forward
                       (perpendicular to the tibia) and tilted along the tibia by 23.6 / 5 / -14.7 deg
-                      (front / middle / hind; + = toward the foot). The reference range is 0.0129 m;
+                      (front / middle / hind; + = toward the foot). lpzrobots' range is 0.0129 m;
                       this model uses 0.05 m (cutoff; Simulation normalizes with the same value).
-                      The reference directions are only approximate (robot-model.md 4.3, 8).
+                      The ray directions follow lpzrobots' sensor mounts only approximately.
     rear_pos, rear_quat  framepos / framequat of the rear body.
 
   World insertion. This file holds the robot only (no floor, no terrain). Simulation (sim/simulation.cc)

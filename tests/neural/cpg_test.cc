@@ -35,7 +35,7 @@ TEST(Cpg, FirstStepMatchesTheEquations) {
   EXPECT_DOUBLE_EQ(s.o2, std::tanh(1.4 * 0.1 - 0.24 * 0.1));
 }
 
-// Periods from the reference table (controller.md section 1, simulated independently of this code).
+// Periods of the CPG equations, simulated independently of this code (neural/gaits.h lists them).
 struct PeriodCase {
   double mi;
   double period;  // ticks
@@ -43,7 +43,7 @@ struct PeriodCase {
 
 class CpgPeriod : public ::testing::TestWithParam<PeriodCase> {};
 
-TEST_P(CpgPeriod, WithinOneStepOfTheReference) {
+TEST_P(CpgPeriod, WithinOneStepOfTheIndependentSimulation) {
   EXPECT_NEAR(MeasurePeriod(GetParam().mi), GetParam().period, 1.0);
 }
 

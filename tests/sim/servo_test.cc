@@ -1,25 +1,26 @@
-// The servo model (servo.h) against the reference's velocity servo: the torque law, the unloaded
+// The servo model (servo.h) against lpzrobots' velocity servo: the torque law, the unloaded
 // step response (first-order lag, time constant 1 / K_P), and the static holding stiffness (the
 // tanh spring tau = P tanh(2 e / range), small-error stiffness 2 P / range).
-#include <cmath>
+#include "sarnwalk/sim/servo.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sarnwalk/sim/joints.h"
 #include "sarnwalk/sim/model_loader.h"
-#include "sarnwalk/sim/servo.h"
 #include "sarnwalk/sim/simulation.h"
 #include "sim/sim_test_util.h"
 
 namespace sarnwalk::sim {
 namespace {
 
-TEST(ServoLaw, SpringAndDampingGiveTheReferenceLimits) {
-  // at zero velocity the torque is the reference's cap P tanh(2|e|/range) (damp = 0 joints)
+TEST(ServoLaw, SpringAndDampingGiveLpzrobotsLimits) {
+  // at zero velocity the torque is lpzrobots' cap P tanh(2|e|/range) (damp = 0 joints)
   for (double e : {0.01, 0.1, 0.5, 1.2}) {
     const double v = kServoKp * e;
     EXPECT_NEAR(ServoDamping(kCtr, e) * v, ServoSpringTorque(kCtr, e), 1e-12);
-    EXPECT_NEAR(ServoSpringTorque(kCtr, e), ReferenceServoTorque(kCtr, e, 1e9), 1e-12);
+    EXPECT_NEAR(ServoSpringTorque(kCtr, e), LpzrobotsServoTorque(kCtr, e, 1e9), 1e-12);
     EXPECT_LE(std::abs(ServoSpringTorque(kBackbone, 10 * e)), kBackbone.power);
   }
   // small-error stiffness 2P/range and the e -> 0 limit of the damping (K0 / K_P)
@@ -36,7 +37,8 @@ TEST(ServoLaw, SpringAndDampingGiveTheReferenceLimits) {
 class ServoHinge : public ::testing::Test {
  protected:
   void SetUp() override {
-    const char* xml = R"(<mujoco><compiler autolimits="true"/><option timestep="0.00465" gravity="0 0 0"/>
+    const char* xml =
+        R"(<mujoco><compiler autolimits="true"/><option timestep="0.00465" gravity="0 0 0"/>
       <worldbody><body><joint name="j" type="hinge" axis="1 0 0" limited="true" range="-75 75"/>
         <geom type="capsule" fromto="0 0 0 0 0.1 0" size="0.013" mass="0.23"/></body></worldbody>
       <actuator><motor joint="j" ctrlrange="-26.75 26.75"/></actuator></mujoco>)";
@@ -67,7 +69,7 @@ TEST_F(ServoHinge, StepResponseHasTimeConstantOneOverKp) {
     Run(target, 0.0, dt);
     if (q() >= (1.0 - std::exp(-1.0)) * target) t63 = (i + 1) * dt;
   }
-  // reference: 1 / K_P = 0.191 s
+  // lpzrobots: 1 / K_P = 0.191 s
   EXPECT_NEAR(t63, 1.0 / kServoKp, 0.01);
   Run(target, 0.0, 2.0);
   EXPECT_NEAR(q(), target, 1e-3);  // settles on the target (no overshoot beyond it)
@@ -75,7 +77,7 @@ TEST_F(ServoHinge, StepResponseHasTimeConstantOneOverKp) {
 }
 
 TEST_F(ServoHinge, LargeStepsFollowTheSameLag) {
-  // the reference's v = K_P e holds for any error: a 1.2 rad step also takes 1/K_P to 63 %
+  // lpzrobots' v = K_P e holds for any error: a 1.2 rad step also takes 1/K_P to 63 %
   const double target = -1.2, dt = model_->opt.timestep;
   double t63 = -1.0;
   for (int i = 0; i < 400 && t63 < 0; ++i) {
@@ -96,7 +98,7 @@ TEST_F(ServoHinge, HoldingStiffnessIsTheTanhSpring) {
   }
   SetUp();
   Run(0.0, 0.05 * kCtr.power, 3.0);
-  const double stiffness = 0.05 * kCtr.power / q();  // N m / rad
+  const double stiffness = 0.05 * kCtr.power / q();                          // N m / rad
   EXPECT_NEAR(stiffness, 2.0 * kCtr.power / kCtr.range_rad(), 0.01 * 20.4);  // ~20.4 N m/rad
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 // The `sarnwalk` subcommands. Each lives in its own <name>_cmd.cc, parses its options, calls one
-// library function that returns a result struct, and prints or writes it (STYLE.md item 10).
+// library function that returns a result struct, and prints or writes it (a thin command line,
+// docs/style.md).
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "sarnwalk/io/config.h"
 
@@ -31,9 +31,9 @@ struct Context {
 // Precedence, lowest first: the built-in defaults, --config, the command's own options that stand
 // for a parameter (e.g. `run --seed 7` for seed=7; only when given), --set in the order given.
 struct ConfigArgs {
-  std::string file;                // TOML config file ("" = built-in defaults)
-  std::vector<std::string> sets;   // "section.key=value" overrides, applied in order
-  bool show = false;               // print the effective configuration and stop
+  std::string file;               // TOML config file ("" = built-in defaults)
+  std::vector<std::string> sets;  // "section.key=value" overrides, applied in order
+  bool show = false;              // print the effective configuration and stop
   // the options that stand for a parameter key, with that key
   std::vector<std::pair<const CLI::Option*, std::string>> shorthands;
 };
@@ -58,7 +58,6 @@ bool ShowConfig(const ConfigArgs& args, T& params) {
   if (args.show) Emit(io::ToToml(Flatten(params)), "");
   return args.show;
 }
-
 
 void AddCpgCommand(CLI::App& app, Context& ctx);
 void AddCoursesCommand(CLI::App& app, Context& ctx);

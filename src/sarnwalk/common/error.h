@@ -1,9 +1,10 @@
 #pragma once
-// Error tiers (STYLE.md item 6):
-//  (a) bad user input (config, command line, files): throw UserError; the CLI prints its message and
-//      exits 2 without writing partial output;
+// Error tiers (docs/style.md, "Errors"):
+//  (a) bad user input (config, command line, files): throw UserError; the CLI prints its
+//      message and exits 2 without writing partial output;
 //  (b) programmer invariants: assert();
-//  (c) numerical trouble at run time: a status with a reason in the result struct (never a silent NaN).
+//  (c) numerical trouble at run time: a status with a reason in the result struct (never a
+//      silent NaN).
 #include <stdexcept>
 #include <string>
 

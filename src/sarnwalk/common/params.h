@@ -1,5 +1,5 @@
 #pragma once
-// A field list written once (STYLE.md item 5).
+// A field list written once: one list per parameter struct, looked up by name (docs/style.md).
 //
 // Every parameter struct lists its fields once in a member template
 //
@@ -26,27 +26,27 @@ namespace sarnwalk {
 
 // what a field accepts, in one place: unit, closed range (or open ends), documentation, names.
 struct Spec {
-  std::string_view unit;                                       // "m", "s", "" = dimensionless
-  double lo = -std::numeric_limits<double>::infinity();       // lowest valid value
-  double hi = std::numeric_limits<double>::infinity();        // highest valid value
-  bool lo_open = false;                                        // true: value must be > lo
-  bool hi_open = false;                                        // true: value must be < hi
-  std::string_view doc;                                        // one line for --help and docs
-  std::initializer_list<std::string_view> choices = {};        // valid names for string fields
+  std::string_view unit;                                 // "m", "s", "" = dimensionless
+  double lo = -std::numeric_limits<double>::infinity();  // lowest valid value
+  double hi = std::numeric_limits<double>::infinity();   // highest valid value
+  bool lo_open = false;                                  // true: value must be > lo
+  bool hi_open = false;                                  // true: value must be < hi
+  std::string_view doc;                                  // one line for --help and docs
+  std::initializer_list<std::string_view> choices = {};  // valid names for string fields
 };
 
 enum class FieldKind { kDouble, kInt, kUint64, kBool, kString, kCount };
 
 // one field of a parameter struct, addressed by its dotted path.
 struct FieldRef {
-  std::string path;                    // "cpg.mi"
+  std::string path;  // "cpg.mi"
   FieldKind kind = FieldKind::kDouble;
-  void* ptr = nullptr;                 // points into the visited struct
+  void* ptr = nullptr;  // points into the visited struct
   std::string unit;
   double lo = 0, hi = 0;
   bool lo_open = false, hi_open = false;
   std::string doc;
-  std::vector<std::string> choices;    // for kString fields with a fixed set of names
+  std::vector<std::string> choices;  // for kString fields with a fixed set of names
 
   // "[0, 0.5]", "(0, 1]", ">= 0", "one of: a, b".
   std::string RangeText() const;
@@ -63,12 +63,18 @@ class Flattener {
  public:
   explicit Flattener(std::string prefix = "") : prefix_(std::move(prefix)) {}
 
-  void operator()(std::string_view name, double& f, const Spec& s) { Add(name, FieldKind::kDouble, &f, s); }
-  void operator()(std::string_view name, int& f, const Spec& s) { Add(name, FieldKind::kInt, &f, s); }
+  void operator()(std::string_view name, double& f, const Spec& s) {
+    Add(name, FieldKind::kDouble, &f, s);
+  }
+  void operator()(std::string_view name, int& f, const Spec& s) {
+    Add(name, FieldKind::kInt, &f, s);
+  }
   void operator()(std::string_view name, std::uint64_t& f, const Spec& s) {
     Add(name, FieldKind::kUint64, &f, s);
   }
-  void operator()(std::string_view name, bool& f, const Spec& s) { Add(name, FieldKind::kBool, &f, s); }
+  void operator()(std::string_view name, bool& f, const Spec& s) {
+    Add(name, FieldKind::kBool, &f, s);
+  }
   void operator()(std::string_view name, std::string& f, const Spec& s) {
     Add(name, FieldKind::kString, &f, s);
   }

@@ -1,8 +1,9 @@
 #pragma once
 // The gait table: gaits are selected by the CPG's modulatory input MI, not by changing the delays.
-// Fixed inter-leg delays (delay_line.h) combine with the MI-dependent CPG period T, so the phase lag
-// of a leg is (delay / T) mod 1 (Manoonpong et al. 2013; Dasgupta et al. 2015 section 2;
-// reference controller.md section 1).
+// Fixed inter-leg delays (delay_line.h) combine with the MI-dependent CPG period T, so the phase
+// lag of a leg is (delay / T) mod 1 (Manoonpong et al. 2013; Dasgupta et al. 2015 section 2). The
+// MI values are those the authors' controllers use; T is simulated from cpg.h
+// (tests/neural/cpg_test.cc checks four of them).
 //
 //   name           MI     T (steps)  reading of the CTr phase lags
 //   wave           0.02   106.6      metachronal R2 -> R1 -> R0 -> L2 -> L1 -> L0 (slow wave)

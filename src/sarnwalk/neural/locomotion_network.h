@@ -1,11 +1,12 @@
 #pragma once
 // The CPG-based neural locomotion network of AMOS II (Manoonpong et al. 2013; Dasgupta et al. 2015
-// section 2 and supplementary Fig. 1; reference controller.md sections 1-4). One Step() per control
-// tick (default period 0.0372 s, the paper's ~27 Hz):
+// section 2 and supplementary Fig. 1; docs/model.md). One Step() per control tick (default period
+// 0.0372 s, the paper's ~27 Hz):
 //
 //   CPG (cpg.h) -> PCPG (pcpg.h) -> PSN (psn.h) -> VRN left/right (vrn.h)
-//     -> premotor source neurons -> delay lines (delay_line.h) -> CTr swing-only post-processing
-//     -> motor mapping (motor_mapping.h) -> 19 normalized motor commands.
+//     -> premotor source neurons (premotor.h) -> delay lines (delay_line.h)
+//     -> CTr swing-only post-processing -> motor mapping (motor_mapping.h)
+//     -> 19 normalized motor commands.
 //
 // All neurons are discrete-time rate neurons with tanh activation; within a module they update
 // synchronously from the previous outputs, and modules run in sequence within one tick.
@@ -25,7 +26,7 @@ namespace sarnwalk::neural {
 // walking direction, set through the VRN inputs I3 (left) and I4 (right).
 enum class Direction : int { kForward, kBackward, kLeft, kRight, kCount };
 inline constexpr std::array<std::string_view, 4> kDirectionNames = {"forward", "backward", "left",
-                                                                     "right"};
+                                                                    "right"};
 // the direction by name; throws UserError listing the valid names.
 Direction ParseDirection(std::string_view name);
 // I3 (left VRN) and I4 (right VRN) for a direction: forward -1/-1, backward +1/+1,
@@ -33,10 +34,10 @@ Direction ParseDirection(std::string_view name);
 std::array<double, 2> VrnInputs(Direction d);
 
 struct LocomotionParams {
-  double mi = 0.06;                     // modulatory input of the CPG (gait), [0, 0.5]
-  int psn_input = 1;                    // I2 of the PSN, 0 or 1
-  std::string direction = "forward";    // VRN inputs I3/I4
-  double control_period = 0.0372;       // s per control tick (paper: ~27 Hz)
+  double mi = 0.06;                   // modulatory input of the CPG (gait), [0, 0.5]
+  int psn_input = 1;                  // I2 of the PSN, 0 or 1
+  std::string direction = "forward";  // VRN inputs I3/I4
+  double control_period = 0.0372;     // s per control tick (paper: ~27 Hz)
 
   template <class V>
   void Visit(V& v) {
@@ -52,13 +53,13 @@ struct LocomotionParams {
 
 // the network's internal signals of the last tick (for logs and tests).
 struct LocomotionSignals {
-  double cpg_o1 = 0, cpg_o2 = 0;                    // CPG outputs
-  double pcpg_1 = 0, pcpg_2 = 0;                    // PCPG outputs (sawtooth)
-  double psn_10 = 0, psn_11 = 0;                    // PSN outputs feeding the premotor neurons
-  double vrn_left = 0, vrn_right = 0;               // VRN outputs
-  std::array<double, kNumLegs> tc_premotor{};       // delayed TC premotor signals
-  std::array<double, kNumLegs> ctr_premotor{};      // CTr premotor after swing-only processing
-  std::array<double, kNumLegs> fti_premotor{};      // FTi premotor signals (with gains)
+  double cpg_o1 = 0, cpg_o2 = 0;                // CPG outputs
+  double pcpg_1 = 0, pcpg_2 = 0;                // PCPG outputs (sawtooth)
+  double psn_10 = 0, psn_11 = 0;                // PSN outputs feeding the premotor neurons
+  double vrn_left = 0, vrn_right = 0;           // VRN outputs
+  std::array<double, kNumLegs> tc_premotor{};   // delayed TC premotor signals
+  std::array<double, kNumLegs> ctr_premotor{};  // CTr premotor after swing-only processing
+  std::array<double, kNumLegs> fti_premotor{};  // FTi premotor signals (with gains)
 };
 
 class LocomotionNetwork {

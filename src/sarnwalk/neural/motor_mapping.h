@@ -1,6 +1,7 @@
 #pragma once
-// Premotor signals -> the 19 normalized AMOS II motor commands (Manoonpong et al. 2013; reference
-// controller.md section 4.4). Each joint maps its premotor range linearly onto a walking range,
+// Premotor signals -> the 19 normalized AMOS II motor commands (Manoonpong et al. 2013, with the
+// ranges of the authors' AMOS II v2 controller). Each joint maps its premotor range linearly onto a
+// walking range,
 //
 //   cmd = (m - m_min) / (m_max - m_min) (r_max - r_min) + r_min,   then clipped to [-1, 1],
 //
@@ -16,8 +17,8 @@
 //
 // off_C and off_F are the searching offsets of a later stage (reflexes): + pushes the leg down and
 // extends the tibia. off_T (gap crossing) raises the forward limit of the TC range,
-// 0 ... (50 + off_T) deg for a front leg, so the leg reaches further forward. All are zero for plain
-// CPG walking.
+// 0 ... (50 + off_T) deg for a front leg, so the leg reaches further forward. All are zero for
+// plain CPG walking.
 #include <array>
 
 #include "sarnwalk/common/amos2.h"
@@ -53,9 +54,9 @@ struct LegAdaptation {
   std::array<double, kNumLegs> ctr_offset_deg{};  // deg; + pushes the leg down (searching)
   std::array<double, kNumLegs> fti_offset_deg{};  // deg; + extends the tibia (searching)
   double backbone = kBackboneNormal;              // normalized BJ command
-  // the elevator reflex of Manoonpong et al. 2013 (reference controller.md 5.3), instead of
-  // offsets: a leg with elevator[i] set gets CTr command elevator_ctr_cmd and FTi command
-  // elevator_fti_cmd, and its TC motor keeps its previous command (frozen)
+  // the elevator reflex of Manoonpong et al. 2013 (docs/reflexes.md), instead of offsets: a leg
+  // with elevator[i] set gets CTr command elevator_ctr_cmd and FTi command elevator_fti_cmd, and
+  // its TC motor keeps its previous command (frozen)
   std::array<bool, kNumLegs> elevator{};
   double elevator_ctr_cmd = 1.0;  // normalized (1 = 75 deg, the leg fully up)
   double elevator_fti_cmd = 0.8;  // normalized (-31 deg, the tibia extended)

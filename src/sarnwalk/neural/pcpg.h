@@ -1,6 +1,6 @@
 #pragma once
 // CPG post-processing (PCPG): turns one CPG output into an asymmetric triangle (sawtooth)
-// (Manoonpong et al. 2013; reference controller.md section 2). For a CPG output o:
+// (Manoonpong et al. 2013, as in the authors' AMOS II controller). For a CPG output o:
 //
 //   s(t) = +1 if o(t) >= theta (0.85), else -1
 //   while s = +1: up += 1, down = 0;  while s = -1: down += 1, up = 0
@@ -18,12 +18,12 @@ struct PcpgParams {
 };
 
 struct PcpgState {
-  int sign = -1;        // s(t-1)
-  int up = 0;           // steps of the current +1 run
-  int down = 0;         // steps of the current -1 run
-  int delta_up = 1;     // length of the last completed +1 run, steps
-  int delta_down = 1;   // length of the last completed -1 run, steps
-  double output = -1;   // y(t), [-1, 1]
+  int sign = -1;       // s(t-1)
+  int up = 0;          // steps of the current +1 run
+  int down = 0;        // steps of the current -1 run
+  int delta_up = 1;    // length of the last completed +1 run, steps
+  int delta_down = 1;  // length of the last completed -1 run, steps
+  double output = -1;  // y(t), [-1, 1]
 };
 
 // one tick with CPG output `o`; returns the PCPG output y(t).

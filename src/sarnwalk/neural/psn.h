@@ -1,7 +1,7 @@
 #pragma once
-// Phase switching network (PSN), 12 tanh neurons (Manoonpong et al. 2013; reference controller.md
-// section 3). Inputs: the PCPG outputs p1, p2 and the switch I2 in {0, 1}. All neurons update
-// synchronously from the previous outputs y:
+// Phase switching network (PSN), 12 tanh neurons (Manoonpong et al. 2013, with the weights of the
+// authors' AMOS II controller). Inputs: the PCPG outputs p1, p2 and the switch I2 in {0, 1}. All
+// neurons update synchronously from the previous outputs y:
 //
 //   a0 = -I2 + 1                 a1 = I2
 //   a2 = 0.5 p1 - 5 y0           a3 = 0.5 p2 - 5 y1

@@ -1,5 +1,6 @@
 #pragma once
-// Standard reservoir benchmarks for the SARN reservoir (reference reservoir.md sections 2.2, 4).
+// Standard reservoir benchmarks for the SARN reservoir, with the protocols of the literature
+// (docs/model.md; the measured results are in README.md).
 //
 //  * "narma10" (Atiya & Parlos 2000): u(t) ~ U[0, 0.5] i.i.d.,
 //      y(t+1) = 0.3 y(t) + 0.05 y(t) sum_{i=0}^{9} y(t-i) + 1.5 u(t-9) u(t) + 0.1,
@@ -64,15 +65,21 @@ struct BenchmarkParams {
 
   template <class V>
   void Visit(V& v) {
-    v("task", task, {.unit = "", .doc = "benchmark task", .choices = {"narma10", "mackey-glass", "memory-capacity"}});
+    v("task", task,
+      {.unit = "",
+       .doc = "benchmark task",
+       .choices = {"narma10", "mackey-glass", "memory-capacity"}});
     v("readout", readout, {.unit = "", .doc = "readout training", .choices = {"rls", "ridge"}});
-    v("adapt", adapt, {.unit = "", .doc = "unsupervised pre-training", .choices = {"none", "ip", "ip+tau"}});
+    v("adapt", adapt,
+      {.unit = "", .doc = "unsupervised pre-training", .choices = {"none", "ip", "ip+tau"}});
     v("washout", washout, {.unit = "steps", .lo = 0, .hi = 100000000, .doc = "washout steps"});
     v("train", train, {.unit = "steps", .lo = 1, .hi = 100000000, .doc = "training steps"});
     v("test", test, {.unit = "steps", .lo = 2, .hi = 100000000, .doc = "test steps"});
     v("ridge", ridge, {.unit = "", .lo = 0.0, .hi = 1e12, .doc = "ridge regularization"});
-    v("mc_max_delay", mc_max_delay, {.unit = "", .lo = 0, .hi = 100000, .doc = "memory-capacity delays (0 = 2N)"});
-    v("mg_horizon", mg_horizon, {.unit = "", .lo = 1, .hi = 100000, .doc = "Mackey-Glass horizon, samples"});
+    v("mc_max_delay", mc_max_delay,
+      {.unit = "", .lo = 0, .hi = 100000, .doc = "memory-capacity delays (0 = 2N)"});
+    v("mg_horizon", mg_horizon,
+      {.unit = "", .lo = 1, .hi = 100000, .doc = "Mackey-Glass horizon, samples"});
     v.Section("reservoir", reservoir);
     v.Section("rls", rls);
     v.Section("pretrain", pretrain);
@@ -85,14 +92,14 @@ struct BenchmarkResult {
   std::uint64_t seed = 0;
   std::string readout, adapt;
   bool has_nrmse = false;
-  double nrmse = 0;             // RMSE / std(target), test set
+  double nrmse = 0;  // RMSE / std(target), test set
   bool has_memory_capacity = false;
-  double memory_capacity = 0;   // sum_k rho_k^2
-  double us_per_step = 0;       // online path, microseconds per step
-  double spectral_radius = 0;   // of g W^rec
-  PretrainReport pretrain;      // zeros when adapt = none
-  std::string status = "ok";    // "ok" or "diverged" (RLS)
-  std::string reason;           // why, when not ok
+  double memory_capacity = 0;  // sum_k rho_k^2
+  double us_per_step = 0;      // online path, microseconds per step
+  double spectral_radius = 0;  // of g W^rec
+  PretrainReport pretrain;     // zeros when adapt = none
+  std::string status = "ok";   // "ok" or "diverged" (RLS)
+  std::string reason;          // why, when not ok
 };
 
 // runs one benchmark; throws UserError for bad params.

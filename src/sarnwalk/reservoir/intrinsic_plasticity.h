@@ -2,7 +2,7 @@
 // Intrinsic plasticity (IP): unsupervised adaptation of the gain a_i and offset b_i of each
 // neuron's transfer function r = tanh(a x + b) (Dasgupta et al. 2015, eq. 2 and Fig. 3c) so that
 // the distribution of r approaches a target density f. Per sample, gradient descent on
-// KL(p_r || f) gives (Triesch 2005; reference reservoir.md section 3.3):
+// KL(p_r || f) gives (the derivation of Triesch 2005, here for tanh):
 //
 //   delta b = eta [ g''(u)/g'(u) + (ln f)'(r) g'(u) ]       with u = a x + b, g = tanh:
 //           = eta [ -2 r + (ln f)'(r) (1 - r^2) ]
@@ -13,15 +13,14 @@
 //    an exponential density of s = (1 + r) / 2 in (0, 1) with mean `exp_mean`, i.e. Triesch's
 //    exponential target applied to tanh = 2 logistic(2u) - 1. (ln f)'(r) = -1 / (2 exp_mean):
 //      delta b = -eta [ 2 r + (1 - r^2) / (2 exp_mean) ].
-//    The generalised (Weibull) target of the SARN papers is not published in available sources; this
-//    is its k = 1 special case.
+//    The generalised (Weibull) target of the SARN papers is not published in available sources;
+//    this is its k = 1 special case.
 //  * "gaussian" (Schrauwen et al. 2008): N(gauss_mean, gauss_sigma^2) on r:
 //      delta b = -eta [ 2 r + (r - mu)(1 - r^2) / sigma^2 ].
 //
 // x is the membrane potential of eq. 1 (the exact net input of tanh in this leak-on-membrane form).
-#include <string>
-
 #include <Eigen/Dense>
+#include <string>
 
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/reservoir/reservoir.h"
@@ -38,15 +37,31 @@ struct IpParams {
 
   template <class V>
   void Visit(V& v) {
-    v("target", target, {.unit = "", .doc = "target output distribution", .choices = {"exponential", "gaussian"}});
+    v("target", target,
+      {.unit = "", .doc = "target output distribution", .choices = {"exponential", "gaussian"}});
     v("eta", eta, {.unit = "", .lo = 0.0, .hi = 1.0, .doc = "IP learning rate per step"});
-    v("exp_mean", exp_mean, {.unit = "", .lo = 0.0, .hi = 1.0, .lo_open = true, .hi_open = true,
-                             .doc = "mean of (1+r)/2 under the exponential target"});
-    v("gauss_mean", gauss_mean, {.unit = "", .lo = -1.0, .hi = 1.0, .lo_open = true, .hi_open = true,
-                                 .doc = "mean of r under the Gaussian target"});
-    v("gauss_sigma", gauss_sigma, {.unit = "", .lo = 0.0, .hi = 10.0, .lo_open = true,
-                                   .doc = "std of r under the Gaussian target"});
-    v("a_min", a_min, {.unit = "", .lo = 0.0, .hi = 1.0, .lo_open = true, .doc = "lower bound of the gains a"});
+    v("exp_mean", exp_mean,
+      {.unit = "",
+       .lo = 0.0,
+       .hi = 1.0,
+       .lo_open = true,
+       .hi_open = true,
+       .doc = "mean of (1+r)/2 under the exponential target"});
+    v("gauss_mean", gauss_mean,
+      {.unit = "",
+       .lo = -1.0,
+       .hi = 1.0,
+       .lo_open = true,
+       .hi_open = true,
+       .doc = "mean of r under the Gaussian target"});
+    v("gauss_sigma", gauss_sigma,
+      {.unit = "",
+       .lo = 0.0,
+       .hi = 10.0,
+       .lo_open = true,
+       .doc = "std of r under the Gaussian target"});
+    v("a_min", a_min,
+      {.unit = "", .lo = 0.0, .hi = 1.0, .lo_open = true, .doc = "lower bound of the gains a"});
   }
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// The inner loops of the SARN online step (reservoir eq. 1, RLS eq. 4-7), on raw column-major
+// The inner loops of the SARN online step (reservoir eq. 1-2, RLS eq. 4-6), on raw column-major
 // arrays, each with a fixed order of floating-point operations:
 //
 //   Dot(a, b)               = (s_0 + s_1) + (s_2 + s_3),  s_l = sum_{i = l mod 4} a_i b_i
@@ -45,11 +45,13 @@ struct AlignedAllocator {
   template <class U>
   AlignedAllocator(const AlignedAllocator<U>&) {}  // NOLINT: allocator rebinding
   T* allocate(std::size_t count) {
-    return static_cast<T*>(::operator new(count * sizeof(T), std::align_val_t{64}));
+    return static_cast<T*>(::operator new (count * sizeof(T), std::align_val_t{64}));
   }
-  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  void deallocate(T* p, std::size_t) { ::operator delete (p, std::align_val_t{64}); }
   template <class U>
-  bool operator==(const AlignedAllocator<U>&) const { return true; }
+  bool operator==(const AlignedAllocator<U>&) const {
+    return true;
+  }
 };
 template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;

@@ -1,5 +1,5 @@
 #pragma once
-// Batch ridge regression, the reference solution for the RLS readout (rls.h):
+// Batch ridge regression, the closed-form solution the RLS readout (rls.h) is tested against:
 //
 //   W = argmin_W sum_t |W^T x(t) - y(t)|^2 + reg |W|^2 = (X^T X + reg I)^-1 X^T Y
 //

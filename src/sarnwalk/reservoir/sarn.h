@@ -1,6 +1,6 @@
 #pragma once
 // A SARN forward model in one object (Dasgupta et al. 2015, section 3): a reservoir (eq. 1-2) and
-// an online RLS readout of its firing rates (eq. 3-7), z = W^out^T r. The forward model of a leg
+// an online RLS readout of its firing rates (eq. 3-6), z = W^out^T r. The forward model of a leg
 // uses 1 input (the CTr motor signal), N = 30 and M = 3 outputs (one per gait); it is pre-trained
 // with IP and tau adaptation (pretraining.h) on recorded input, frozen, and then its readout is
 // trained online.
@@ -22,13 +22,14 @@ namespace sarnwalk::reservoir {
 struct SarnParams {
   ReservoirParams reservoir;  // N = 30, K = 1 by default
   RlsParams rls;
-  int outputs = 3;            // M (paper: 3, one per gait)
+  int outputs = 3;  // M (paper: 3, one per gait)
 
   template <class V>
   void Visit(V& v) {
     v.Section("reservoir", reservoir);
     v.Section("rls", rls);
-    v("outputs", outputs, {.unit = "", .lo = 1, .hi = 100000, .doc = "readout outputs M (one per gait)"});
+    v("outputs", outputs,
+      {.unit = "", .lo = 1, .hi = 100000, .doc = "readout outputs M (one per gait)"});
   }
 };
 

@@ -1,10 +1,11 @@
 #pragma once
 // Time-constant (tau_i) adaptation — an APPROXIMATION of the SARN rule.
 //
-// Dasgupta et al. 2015 (section 3, Fig. 3d; citing Dasgupta 2013 / thesis 2015) adapt each tau_i of
-// eq. 1 to raise the neuron's active information storage (AIS), but the published update equation,
-// window, history length, estimator and bounds could not be located (reference reservoir.md
-// section 3.4). This file implements the documented proposal instead:
+// Dasgupta et al. 2015 (section 3, Fig. 3d) adapt each tau_i of eq. 1 to raise the neuron's active
+// information storage (AIS), but the update equation, window, history length, estimator and bounds
+// are not in the paper, which refers to Dasgupta et al. 2013 and Dasgupta's 2015 thesis for them,
+// and neither was available to this project (docs/deviations.md). This file implements a rule of
+// its own instead, built from the definition of AIS (Lizier et al.) and a sign ascent:
 //
 //  * AIS with history length k = 1 and the linear-Gaussian estimator, per neuron i, over a window
 //    of the last W steps of r_i (evaluated every W steps, windows do not overlap):
@@ -15,10 +16,9 @@
 //        ln tau_i <- ln tau_i + eta dir_i,  then tau_i clipped to [tau_min, tau_max]
 //    with dir_i = +1 initially (toward longer memory).
 //
-// Named "approximation" in code, docs and output; it is not the unpublished SARN rule.
-#include <string>
-
+// Named "approximation" in code, docs and output; it is not the SARN rule itself.
 #include <Eigen/Dense>
+#include <string>
 
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/reservoir/reservoir.h"
@@ -26,8 +26,8 @@
 namespace sarnwalk::reservoir {
 
 struct TimescaleParams {
-  int window = 200;   // W, steps per AIS estimate
-  double eta = 0.1;   // step of ln(tau) per window
+  int window = 200;  // W, steps per AIS estimate
+  double eta = 0.1;  // step of ln(tau) per window
 
   template <class V>
   void Visit(V& v) {
@@ -60,7 +60,7 @@ class TimescaleAdapter {
   TimescaleParams params_;
   Eigen::VectorXd prev_r_, s0_, s1_, s00_, s11_, s01_;  // window sums (N each)
   Eigen::VectorXd ais_, dir_;
-  int count_ = 0;      // lag pairs in the current window
+  int count_ = 0;  // lag pairs in the current window
   bool have_prev_ = false;
   int windows_ = 0;
 };

@@ -1,8 +1,9 @@
 #pragma once
 // Ground elasticity: the one mapping from the paper's terrain "elasticity" (Dasgupta et al. 2015,
-// section 3: 1.0 hard, 5.0 moderately elastic, 10.0 highly elastic ground) to MuJoCo contact
-// parameters. No code base of the original work defines this value (reference robot-model.md
-// section 5.2), so sarnwalk defines it here, once:
+// section 4.2 and Fig. 9: 1.0 hard, 5.0 moderately elastic, 10.0 highly elastic ground) to MuJoCo
+// contact parameters. No code of the original work defines this value (the elasticity e of an
+// lpzrobots material scales its contact damping by 1 - e, so it is meant to lie in [0, 1]; above 1
+// the damping turns negative), so sarnwalk defines it here, once (docs/deviations.md):
 //
 //   zeta(e) = 1 / sqrt(e)                damping ratio of the contact spring (1 = critical)
 //   k(e)    = k_hard / e                 stiffness per unit effective mass, 1/s^2

@@ -1,7 +1,8 @@
 #pragma once
-// The AMOS II joint table: how a normalized motor command m in [-1, 1] (common/amos2.h) maps onto the
-// MuJoCo joint angle q of models/amos2.xml, and the servo constants of each joint
-// (reference robot-model.md sections 2.2, 2.4 and 3.2).
+// The AMOS II joint table: how a normalized motor command m in [-1, 1] (common/amos2.h) maps onto
+// the MuJoCo joint angle q of models/amos2.xml, and the servo constants of each joint: the ranges
+// and servo gains of lpzrobots' AMOS II v2 model, the simulator of the original work
+// (docs/model.md, docs/parameters.md).
 //
 //   q = (offset + scale * m) * pi / 180         (rad; linear, so the angle sensor is its inverse)
 //   m = (q * 180 / pi - offset) / scale
@@ -13,8 +14,8 @@
 //   FTi            55           -75           [-130, -20]    26.75    0.01
 //   BJ             45           0             [-45, 45]      80.26    0
 //
-// Signs (+ = protraction, femur up, tibia extension, front segment up) are built into the joint axes
-// of the model file, mirrored left/right, so one table serves all six legs.
+// Signs (+ = protraction, femur up, tibia extension, front segment up) are built into the joint
+// axes of the model file, mirrored left/right, so one table serves all six legs.
 #include <array>
 #include <numbers>
 
@@ -30,11 +31,13 @@ struct JointSpec {
 
   double range_rad() const { return 2.0 * scale_deg * std::numbers::pi / 180.0; }  // rad, max - min
   double ToAngle(double m) const { return (offset_deg + scale_deg * m) * std::numbers::pi / 180.0; }
-  double ToNormalized(double q) const { return (q * 180.0 / std::numbers::pi - offset_deg) / scale_deg; }
+  double ToNormalized(double q) const {
+    return (q * 180.0 / std::numbers::pi - offset_deg) / scale_deg;
+  }
 };
 
-inline constexpr JointSpec kTcOuter{70.0, 0.0, 26.75, 0.0};    // TC of front and hind legs
-inline constexpr JointSpec kTcMiddle{60.0, 0.0, 26.75, 0.0};   // TC of middle legs
+inline constexpr JointSpec kTcOuter{70.0, 0.0, 26.75, 0.0};   // TC of front and hind legs
+inline constexpr JointSpec kTcMiddle{60.0, 0.0, 26.75, 0.0};  // TC of middle legs
 inline constexpr JointSpec kCtr{75.0, 0.0, 26.75, 0.0};
 inline constexpr JointSpec kFti{55.0, -75.0, 26.75, 0.01};
 inline constexpr JointSpec kBackbone{45.0, 0.0, 80.26, 0.0};
@@ -47,9 +50,9 @@ constexpr JointSpec SpecOf(Motor motor) {
   return LegPosition(static_cast<Leg>(motor)) == 1 ? kTcMiddle : kTcOuter;
 }
 
-// the standing posture (normalized): the stance end of the walking commands (reference
-// controller.md 4.4: CTr stance at 45 deg up = 0.6, FTi -0.9 = 124.5 deg flexion, i.e. the tibia
-// 79.5 deg below horizontal), TC and BJ at 0.
+// the standing posture (normalized): the stance end of the walking ranges of
+// neural/motor_mapping.h (CTr at 45 deg up = 0.6; FTi -0.9 = -124.5 deg, the middle of its walking
+// range, so the tibia points 79.5 deg below horizontal), TC and BJ at 0.
 constexpr MotorCommand StandingCommand() {
   MotorCommand c{};
   for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -1,11 +1,12 @@
 #pragma once
-// The AMOS II servo. The reference is lpzrobots' OneAxisServoVel (robot-model.md 3.1-3.2, 3.5), a
-// velocity servo with a tanh torque cap, evaluated every physics step:
+// The AMOS II servo. It reproduces the servo of lpzrobots, the simulator of the original work: its
+// OneAxisServoVel, a velocity servo with a tanh torque cap, evaluated every physics step (with
+// lpzrobots' gains, docs/parameters.md):
 //
 //   e   = q* - q                                  rad, position error
 //   v   = K_P e  (|v| dt <= |e|)                   rad/s, commanded velocity, K_P = 5.24 1/s
 //   F   = P tanh(2 |e| / (max - min) + damp)       N m, torque cap
-//   tau = clip(K_big (v - qdot), -F, F)            N m, with K_big -> infinity in ODE (a constraint)
+//   tau = clip(K_big (v - qdot), -F, F)            N m, K_big -> infinity in ODE (a constraint)
 //
 // Unloaded it is a first-order lag qdot = K_P e (time constant 1/K_P = 0.19 s); under a static load
 // the cap binds and the joint holds where F(e) = tau_load: a tanh spring, small-error stiffness
@@ -21,17 +22,17 @@
 // damping D(e), set each physics step in mjModel::dof_damping, which MuJoCo's Euler integrator
 // treats implicitly (stable for any D with these light links; an explicit velocity loop with the
 // gain needed would need D dt / I < 2, i.e. D < 0.4 N m s/rad for a tibia). Consequences:
-//   - unloaded: qdot = K_P e exactly, for any error size (the reference's lag);
-//   - static load: tau_load = P tanh(2e/range) exactly (the reference's holding curve);
+//   - unloaded: qdot = K_P e exactly, for any error size (lpzrobots' lag);
+//   - static load: tau_load = P tanh(2e/range) exactly (lpzrobots' holding curve);
 //   - in between, the torque falls linearly from F at qdot = 0 to 0 at qdot = v, where the
-//     reference gives the full F for any velocity error (ODE's constraint); and a joint driven
+//     lpzrobots gives the full F for any velocity error (ODE's constraint); and a joint driven
 //     backward by an impact meets D qdot, which can exceed P for short moments.
 //   - damp (FTi: 0.01, a 0.27 N m cap at e = 0) becomes a joint frictionloss P tanh(damp): a capped
-//     constraint holding qdot = 0, like the reference's motor at e = 0.
-// The reference's |v| dt <= |e| limit never binds here (K_P dt = 0.024).
-#include <cmath>
-
+//     constraint holding qdot = 0, like lpzrobots' motor at e = 0.
+// lpzrobots' |v| dt <= |e| limit never binds here (K_P dt = 0.024).
 #include <mujoco/mujoco.h>
+
+#include <cmath>
 
 #include "sarnwalk/sim/joints.h"
 
@@ -54,9 +55,9 @@ inline double ServoDamping(const JointSpec& spec, double e) {
 // the constant holding friction P tanh(damp) (N m) that stands in for the damp offset.
 inline double ServoFrictionloss(const JointSpec& spec) { return spec.power * std::tanh(spec.damp); }
 
-// the reference torque law (ODE's velocity constraint with cap), for comparison in tests: the
+// lpzrobots' torque law (ODE's velocity constraint with cap), for comparison in tests: the
 // torque an exact constraint would apply to hold qdot at v, given the torque `needed` for that.
-inline double ReferenceServoTorque(const JointSpec& spec, double e, double needed) {
+inline double LpzrobotsServoTorque(const JointSpec& spec, double e, double needed) {
   const double cap = spec.power * std::tanh(2.0 * std::abs(e) / spec.range_rad() + spec.damp);
   return std::fmax(-cap, std::fmin(cap, needed));
 }

@@ -1,9 +1,9 @@
 #include "sarnwalk/reservoir/kernels.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "sarnwalk/common/rng.h"
 #include "sarnwalk/reservoir/reservoir.h"
@@ -27,11 +27,13 @@ class ScopedSimd {
   SimdLevel previous_;
 };
 
-// a straightforward dense RLS step (rls.h, eq. 4-7, with forgetting and the trace bound).
+// a straightforward dense RLS step (rls.h, eq. 4-6, with forgetting and the trace bound).
 struct DenseRls {
   DenseRls(int n, int m, const RlsParams& p)
-      : params(p), w(Eigen::MatrixXd::Zero(n, m)),
-        pm(Eigen::MatrixXd::Identity(n, n) / p.delta), trace_max(p.p_trace_limit * n / p.delta) {}
+      : params(p),
+        w(Eigen::MatrixXd::Zero(n, m)),
+        pm(Eigen::MatrixXd::Identity(n, n) / p.delta),
+        trace_max(p.p_trace_limit * n / p.delta) {}
   Eigen::VectorXd Update(const Eigen::VectorXd& r, const Eigen::VectorXd& d) {
     const Eigen::VectorXd e = w.transpose() * r - d;
     const Eigen::VectorXd pr = pm * r;
@@ -148,8 +150,8 @@ TEST(KernelsTest, FusedDowndateEqualsSeparateBitwise) {
   for (int n : {1, 2, 5, 30, 31}) {
     const int ld = kernels::PaddedRows(n);
     Rng rng(n + 100);
-    kernels::AlignedVector<double> p(static_cast<std::size_t>(ld) * n, 0.0), g(ld, 0.0),
-        r(n), out_a(ld), out_b(ld);
+    kernels::AlignedVector<double> p(static_cast<std::size_t>(ld) * n, 0.0), g(ld, 0.0), r(n),
+        out_a(ld), out_b(ld);
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i <= j; ++i) p[j * ld + i] = p[i * ld + j] = rng.Uniform(-1.0, 1.0);
     }

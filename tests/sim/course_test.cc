@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sarnwalk/common/error.h"
-#include "sarnwalk/sim/terrain_probe.h"
+#include "sim/terrain_probe.h"
 #include "support/user_error.h"
 
 namespace sarnwalk::sim {

@@ -10,7 +10,7 @@
 
 #include "sarnwalk/sim/course.h"
 #include "sarnwalk/sim/model_loader.h"
-#include "sarnwalk/sim/terrain_probe.h"
+#include "sim/terrain_probe.h"
 
 namespace sarnwalk::sim {
 namespace {

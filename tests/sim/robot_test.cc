@@ -1,10 +1,13 @@
 // The AMOS II model and the Simulation loop: loading, masses and dimensions, standing, joint signs,
 // sensors, invariants over a random rollout, determinism and the instability status.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
-
-#include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/sim/joints.h"
@@ -146,7 +149,8 @@ TEST(RobotModel, JointSignsMoveTheFootTheDocumentedWay) {
     {
       const Simulation a = pose_after(TcMotor(l), 1.0), b = pose_after(TcMotor(l), -1.0);
       // 2 * 0.099 m (horizontal TC -> foot distance in stance) * sin(70 or 60 deg)
-      EXPECT_GT(FootInRear(a, l)[0] - FootInRear(b, l)[0], 0.15) << kLegNames[leg] << " TC +1 forward";
+      EXPECT_GT(FootInRear(a, l)[0] - FootInRear(b, l)[0], 0.15)
+          << kLegNames[leg] << " TC +1 forward";
     }
     {
       // with the tibia flexed (standing FTi) a femur 75 deg down folds the foot back up, so compare
@@ -154,7 +158,8 @@ TEST(RobotModel, JointSignsMoveTheFootTheDocumentedWay) {
       // (2 * 0.06 * sin 75 deg = 0.116 m)
       const Simulation a = pose_after(CtrMotor(l), 1.0), b = pose_after(CtrMotor(l), -1.0);
       const Simulation level = pose_after(CtrMotor(l), 0.0);
-      EXPECT_GT(FootInRear(a, l)[2] - FootInRear(level, l)[2], 0.05) << kLegNames[leg] << " CTr +1 up";
+      EXPECT_GT(FootInRear(a, l)[2] - FootInRear(level, l)[2], 0.05)
+          << kLegNames[leg] << " CTr +1 up";
       const int tibia = a.model()->body_parentid[a.foot_body_id(l)];
       EXPECT_NEAR(BodyInRear(a, tibia)[2] - BodyInRear(b, tibia)[2], 0.116, 0.002)
           << kLegNames[leg] << " CTr +1 femur up";
@@ -234,6 +239,37 @@ TEST(RobotModel, FootContactInStanceAndSwing) {
     }
   }
   ExpectNoWarnings(sim);
+}
+
+// the feet's contacts found by geom name (<leg>_foot), not by the body ids FootPenetrations uses.
+TEST(RobotModel, FootPenetrationsAreThoseOfTheFootContacts) {
+  Simulation sim(RobotXml(), FlatWorld());
+  MotorCommand c = StandingCommand();
+  c[CtrMotor(kR1)] = 1.0;  // lift the right middle leg: five feet on the floor
+  for (int t = 0; t < kTicksPerSecond; ++t) sim.Step(c);
+  const mjModel* m = sim.model();
+  const mjData* d = sim.data();
+  std::vector<double> expected;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    bool foot = false, lifted = false;
+    for (int g : {con.geom1, con.geom2}) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+      const std::string n = name != nullptr ? name : "";
+      foot = foot || n.ends_with("_foot");
+      lifted = lifted || n == "R1_foot";
+    }
+    EXPECT_FALSE(lifted) << "the lifted foot touches the floor";
+    if (foot) expected.push_back(std::max(0.0, -con.dist));
+  }
+  std::vector<double> got = {123.0};  // cleared by FootPenetrations
+  sim.FootPenetrations(got);
+  EXPECT_EQ(got, expected);
+  EXPECT_GE(got.size(), 5u);  // one contact or more per foot on the floor
+  for (double sink : got) {
+    EXPECT_GE(sink, 0.0);
+    EXPECT_LT(sink, 0.005);  // m: hard ground, a few mm at most
+  }
 }
 
 TEST(RobotModel, FrontRangeSensorsSeeABoxAhead) {
@@ -355,9 +391,9 @@ TEST(RobotModel, MujocoWarningMarksUnstable) {
 }
 
 TEST(RobotModel, BadXmlIsAUserError) {
-  EXPECT_THROW(Simulation("<mujoco><worldbody><geom type='sphere'/></worldbody></mujoco>",
-                          FlatWorld()),
-               UserError);  // no markers
+  EXPECT_THROW(
+      Simulation("<mujoco><worldbody><geom type='sphere'/></worldbody></mujoco>", FlatWorld()),
+      UserError);  // no markers
   CourseWorld w = FlatWorld();
   w.worldbody_xml = "<geom type='nonsense'/>";
   EXPECT_THROW(Simulation(RobotXml(), w), UserError);

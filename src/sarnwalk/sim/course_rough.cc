@@ -1,15 +1,15 @@
-// rough: seeded undulating terrain in the style of the original simulation's rough6 terrain
-// (reference robot-model.md section 6): a heightfield on a grid of `cell` (7.87 cm there) whose
-// vertices lie on four levels, 0 / 0.29 / 0.51 / 1.0 of `max_height`, covering 38 / 9 / 29 / 24 %
-// of the area, in irregular plateaus about `plateau` across (0.5 m there). MuJoCo triangulates the
-// heightfield between vertices, so neighbouring plateaus meet in one-cell ramps, as in the
-// original trimesh. As in the original rough-terrain simulation (reference controller.md section
-// 6, P-SIMR: a 3 x 3 m terrain centred on the robot), the patch is a square of side `size` centred
-// on the start, and a trial succeeds when the robot leaves it onto the flat floor around it, on any
-// side (CourseWorld::exit_half_size), at least `goal_after` beyond the patch's border; the goal
-// line ahead is at the same distance. The robot starts standing on a plateau: one seed is at the
-// start, and the vertices within `start_pad` of it take its level. The patch's border vertices are
-// at 0 (ramps down to the floor).
+// rough: seeded undulating terrain in the style of the rough6 terrain of the original LPZRobots
+// simulation of AMOS II (a 128 x 128 height image): a heightfield on a grid of `cell` (7.87 cm
+// there) whose vertices lie on four levels, 0 / 0.29 / 0.51 / 1.0 of `max_height`, covering
+// 38 / 9 / 29 / 24 % of the area, in irregular plateaus about `plateau` across (0.5 m there).
+// MuJoCo triangulates the heightfield between vertices, so neighbouring plateaus meet in one-cell
+// ramps, as in the original trimesh. As in the original rough-terrain simulation (a 3 x 3 m
+// terrain centred on the robot), the patch is a square of side `size` centred on the start, and a
+// trial succeeds when the robot leaves it onto the flat floor around it, on any side
+// (CourseWorld::exit_half_size), at least `goal_after` beyond the patch's border; the goal line
+// ahead is at the same distance. The robot starts standing on a plateau: one seed is at the start,
+// and the vertices within `start_pad` of it take its level. The patch's border vertices are at 0
+// (ramps down to the floor).
 //
 // Plateaus: seed points are placed uniformly at random over the patch, one per plateau^2 of area,
 // each with a level drawn by the shares above; every vertex takes the level of its nearest seed
@@ -126,8 +126,8 @@ CourseWorld BuildRough(const RoughParams& p, std::uint64_t seed) {
   w.worldbody_xml = FloorPlane(p.ground);
   if (p.max_height > 0.0) {
     w.heightfields.push_back(std::move(field));
-    w.asset_xml += TerrainHeightfieldAsset("rough_field", n, n, 0.5 * p.size, 0.5 * p.size,
-                                           p.max_height);
+    w.asset_xml +=
+        TerrainHeightfieldAsset("rough_field", n, n, 0.5 * p.size, 0.5 * p.size, p.max_height);
     w.worldbody_xml += TerrainHeightfield("rough", "rough_field", 0.0, 0.0, p.ground);
   }
   w.ground_z = p.max_height * start_level;

@@ -1,6 +1,5 @@
 // stairs: `steps` steps of `riser` height and `tread` depth, the first `distance` ahead of the
-// start, ending in a top landing (reference robot-model.md section 6: 0.08 m risers, 0.43 m
-// treads).
+// start, ending in a top landing (the original climbing demos: 0.08 m risers, 0.43 m treads).
 #include <algorithm>
 
 #include "sarnwalk/sim/course.h"

@@ -78,6 +78,8 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
     ir_adr_[leg] = SensorAdr(m, name + "_ir");
   }
   us_adr_ = {SensorAdr(m, "FR_us"), SensorAdr(m, "FL_us")};
+  is_foot_body_.assign(static_cast<size_t>(m->nbody), 0);
+  for (int b : foot_body_) is_foot_body_[b] = 1;
 
   double mass = 0.0;
   for (int b = 0; b < m->nbody; ++b) {
@@ -121,7 +123,17 @@ double Simulation::time() const { return data_->time; }
 
 double Simulation::timestep() const { return model_->opt.timestep; }
 
-double Simulation::foot_force(Leg leg) const { return data_->sensordata[touch_adr_[leg]]; }
+void Simulation::FootPenetrations(std::vector<double>& out) const {
+  out.clear();
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (is_foot_body_[m->geom_bodyid[con.geom1]] || is_foot_body_[m->geom_bodyid[con.geom2]]) {
+      out.push_back(std::max(0.0, -con.dist));
+    }
+  }
+}
 
 void Simulation::PlaceStanding() {
   const mjModel* m = model_.get();

@@ -1,9 +1,9 @@
 #pragma once
 // The stepping loop around MuJoCo: one Step() per control tick takes a MotorCommand, runs the servo
 // model and the physics substeps, and returns the SensorFrame (common/amos2.h). MuJoCo objects live
-// in unique_ptrs with mj_delete* deleters (STYLE.md item 7); MuJoCo's warnings are captured in code
-// and counted (never a MUJOCO_LOG.TXT in the working directory); NaN or instability ends the trial
-// with a status and a reason (STYLE.md item 6c).
+// in unique_ptrs with mj_delete* deleters (freed on every path, no manual mj_delete*); MuJoCo's
+// warnings are captured in code and counted (never a MUJOCO_LOG.TXT in the working directory); NaN
+// or instability ends the trial with a status and a reason (a result, never an exception).
 //
 // One tick (control_period T, substeps n, physics step dt = T / n):
 //   for each of the n substeps: mj_step1 (positions, velocities, contacts, sensors), read the raw
@@ -16,7 +16,8 @@
 //                  reads ~1 when standing on six legs and clips to 1 in tripod stance.
 //   front_range,   rangefinder distance d (m) -> (range - d) / range in [0, 1]; "no hit" (-1) and
 //   leg_ir         d >= range -> 0. The maximum over the tick (= the nearest distance), like
-//                  lpzrobots' ray sensors. Ranges: 0.40 m (front), 0.05 m (leg IR; reference 0.013).
+//                  lpzrobots' ray sensors. Ranges: 0.40 m (front), 0.05 m (leg IR; 0.013 m in
+//                  the original LPZRobots model).
 //   body_rpy       roll (+ = left side up), pitch (+ = nose up), yaw (+ = turning left) of the rear
 //                  body, from its quaternion (Z-Y-X Euler angles), at the end of the tick.
 //   body_position  rear-body centre (m, world) at the end of the tick.
@@ -26,6 +27,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -64,7 +66,7 @@ using UniqueMjModel = std::unique_ptr<mjModel, MjModelDeleter>;
 using UniqueMjData = std::unique_ptr<mjData, MjDataDeleter>;
 
 inline constexpr double kFrontRange = 0.40;  // m, front "ultrasonic" sensor range
-inline constexpr double kLegIrRange = 0.05;  // m, leg IR sensor range (reference: 0.0129)
+inline constexpr double kLegIrRange = 0.05;  // m, leg IR sensor range (LPZRobots: 0.0129)
 
 // the shortest positive contact or joint-limit time constant solref[0] of a compiled model, s.
 double ShortestTimeConstant(const mjModel* m);
@@ -112,8 +114,11 @@ class Simulation {
   int front_body_id() const { return front_body_; }
   int foot_body_id(Leg leg) const { return foot_body_[leg]; }
   int joint_id(Motor motor) const { return joint_[motor]; }
-  // the raw touch force of each foot (N) at the last substep.
-  double foot_force(Leg leg) const;
+  // the penetration depth max(0, -dist) (m) of every contact a foot takes part in, in MuJoCo's
+  // contact order: the contacts of the last tick's last substep (found by its mj_step1). The
+  // robot's geoms collide only with the terrain (models/amos2.xml), so these are the foot-terrain
+  // contacts. `out` is cleared first (it allocates only while it grows).
+  void FootPenetrations(std::vector<double>& out) const;
 
  private:
   void Substep(const MotorCommand& command, SensorFrame& frame);
@@ -141,6 +146,7 @@ class Simulation {
   std::array<int, kNumMotors> joint_{}, qpos_{}, dof_{}, actuator_{};
   std::array<int, kNumLegs> foot_body_{}, foot_geom_{}, touch_adr_{}, ir_adr_{};
   std::array<int, 2> us_adr_{};
+  std::vector<char> is_foot_body_;  // per body of the model: 1 for the six feet
 };
 
 }  // namespace sarnwalk::sim

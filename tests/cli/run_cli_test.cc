@@ -32,6 +32,14 @@ TEST(CoursesCli, ListsEveryCourseWithParametersUnitsDefaultsAndRanges) {
   EXPECT_EQ(list[1]["params"][3]["name"], "width");
   EXPECT_EQ(list[1]["params"][3]["unit"], "m");
   EXPECT_DOUBLE_EQ(list[1]["params"][3]["default"].get<double>(), 0.15);
+  // what a trial on each course takes unless told otherwise
+  EXPECT_NE(r.out.find("  trial defaults: gait caterpillar, backbone gap\n"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("trial defaults: gait tetrapod, backbone none, reflex.search_ctr_gain=3"),
+            std::string::npos);
+  EXPECT_EQ(list[4]["trial_defaults"]["gait"], "wave");
+  EXPECT_EQ(list[4]["trial_defaults"]["backbone"], "climb");
+  EXPECT_EQ(list[2]["trial_defaults"]["sets"].size(), 4u);
 }
 
 TEST(RunCli, PrintsTheJsonSummary) {
@@ -89,7 +97,7 @@ TEST(RunCli, BadInputListsTheValidNamesOrRangeAndExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(
       r.err.find("unknown parameter 'wdth'; valid: elasticity, friction, layer, width, width2"),
-            std::string::npos)
+      std::string::npos)
       << r.err;
   r = RunCli("run gap --param width=0.9");
   EXPECT_EQ(r.exit_code, 2);

@@ -8,13 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/control/adaptive_controller.h"
+#include "sarnwalk/forward_model/adaptive_neuron.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/sim/course.h"
 #include "support/robot.h"
+#include "support/user_error.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -64,7 +69,7 @@ TEST(Trial, SuccessAndTraverseTimeWhenTheGoalIsCrossed) {
   ASSERT_TRUE(r.success) << r.distance_m;
   EXPECT_GT(r.traverse_time_s, 0.0);
   EXPECT_LT(r.traverse_time_s, r.sim_time_s);
-  EXPECT_DOUBLE_EQ(r.goal_x, 0.3);
+  EXPECT_DOUBLE_EQ(r.goal_x_m, 0.3);
   const TrialResult far = RunOnce("flat", "tripod", 2.0, {"length=50"});
   EXPECT_FALSE(far.success);
   EXPECT_TRUE(std::isnan(far.traverse_time_s));
@@ -81,6 +86,87 @@ TEST(Trial, CourseDefaultsAreDefaultsThatAConfigOverrides) {
   io::Configure(mine, {}, {"reflex.search_ctr_gain=1.5"});
   EXPECT_EQ(mine.reflex.search_ctr_gain, 1.5);
   EXPECT_EQ(mine.reflex.search_fti_gain, 3.0);
+}
+
+TEST(Trial, EveryCourseDefaultIsAGaitTheModelsKnowAndABackboneMode) {
+  for (const auto& c : sim::CourseRegistry()) {
+    EXPECT_NO_THROW(control::GaitSlot(c.defaults.gait)) << c.name;
+    EXPECT_NO_THROW(control::ParseBackboneMode(c.defaults.backbone)) << c.name;
+    EXPECT_NO_THROW(TrialDefaultsFor(c.name)) << c.name;  // its sets name keys, in range
+  }
+  EXPECT_THAT(testing::ErrorOf([] { TrialDefaultsFor("moon"); }),
+              ::testing::HasSubstr("unknown course 'moon'; valid: flat, gap"));
+}
+
+TEST(Trial, ResolvedTrialTakesTheCoursesGaitAndBackboneUnlessNamed) {
+  TrialParams p = TrialDefaultsFor("gap");
+  p.controller = "adaptive";
+  p.forward_model = "none";
+  p.course_params = {"width=0.2"};
+  const ResolvedTrial gap = ResolveTrial(p);
+  EXPECT_EQ(gap.gait(), "caterpillar");
+  EXPECT_EQ(gap.backbone(), "gap");
+  EXPECT_EQ(gap.params.gait, "");  // the parameters stay as given
+  EXPECT_FALSE(gap.needs_models());
+  EXPECT_EQ(io::ToJson(gap.course->Fields())["width"], 0.2);
+  p.gait = "wave";
+  p.backbone = "none";
+  const ResolvedTrial named = ResolveTrial(p);
+  EXPECT_EQ(named.gait(), "wave");
+  EXPECT_EQ(named.backbone(), "none");
+  const auto j = nlohmann::json::parse(SummaryJson(named, TrialResult{}));
+  EXPECT_EQ(j["gait"], "wave");
+  EXPECT_EQ(j["backbone"], "none");
+  EXPECT_EQ(j["course_params"]["width"], 0.2);
+  EXPECT_EQ(j["trial_params"]["gait"], "wave");
+  const nlohmann::json result = ResultJson(TrialResult{});
+  for (const auto& [key, value] : result.items()) {
+    EXPECT_EQ(j.at(key), value) << key;
+  }
+}
+
+// what ResolveTrial accepts, every controller of the registry can be made with (ResolveTrial
+// checks what the constructors check without making one)
+TEST(Trial, WhatResolvesEveryControllerAccepts) {
+  for (const auto& course : sim::CourseRegistry()) {
+    for (const auto& controller : control::ControllerRegistry()) {
+      TrialParams p = TrialDefaultsFor(course.name);
+      p.controller = std::string(controller.name);
+      p.forward_model = "none";
+      const ResolvedTrial t = ResolveTrial(p);
+      EXPECT_NO_THROW(control::MakeController(controller.name, t.controller))
+          << course.name << " " << controller.name;
+    }
+  }
+}
+
+std::shared_ptr<const forward_model::LegModels> UntrainedAdaptiveNeurons() {
+  auto models = std::make_shared<forward_model::LegModels>();
+  for (auto& m : *models) m = std::make_unique<forward_model::AdaptiveNeuronModel>();
+  return models;
+}
+
+TEST(Trial, ForwardModelsAreCheckedBeforeTheyAreThereAndWhenTheyCome) {
+  TrialParams p;
+  p.controller = "adaptive";
+  p.forward_model = "sarn";
+  p.duration = 0.5;
+  ResolvedTrial later = ResolveTrial(p);  // the models may come later
+  EXPECT_TRUE(later.needs_models());
+  EXPECT_THAT(testing::ErrorOf([&] { RunTrial(later, RobotXml()); }),
+              ::testing::HasSubstr("needs trained forward models"));
+  EXPECT_THAT(testing::ErrorOf([&] { later.UseModels(UntrainedAdaptiveNeurons()); }),
+              ::testing::HasSubstr("of kind 'adaptive-neuron', but --forward-model is 'sarn'"));
+  p.gait = "tripod";
+  EXPECT_THAT(
+      testing::ErrorOf([&] { ResolveTrial(p); }),
+      ::testing::HasSubstr("trained for wave, tetrapod and caterpillar, got gait 'tripod'"));
+  p.gait = "";
+  p.forward_model = "adaptive-neuron";
+  ResolvedTrial t = ResolveTrial(p);
+  t.UseModels(UntrainedAdaptiveNeurons());
+  EXPECT_EQ(t.controller.forward_models, t.params.models.get());
+  EXPECT_EQ(RunTrial(t, RobotXml()).status, "ok");
 }
 
 TEST(Trial, SameSeedGivesBitIdenticalResult) {

@@ -98,22 +98,22 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   }
   std::cerr << "running " << args.name << " on " << experiment::EffectiveJobs(args.params.jobs)
             << " threads; records in " << (dir / "records").string() << "\n";
-  const auto result = experiment::RunExperiment(entry, args.params, models, robot_xml,
-                                                dir / "records", progress);
+  const auto result =
+      experiment::RunExperiment(entry, args.params, models, robot_xml, {dir / "records", progress});
   const std::string json = experiment::ConditionsJson(result);
   io::WriteFileAtomic(dir / "trials.csv", experiment::TrialsCsv(result));
   io::WriteFileAtomic(dir / "conditions.json", json);
-  std::cerr << "wrote " << (dir / "trials.csv").string() << ", " << (dir / "conditions.json").string()
-            << "\n";
+  std::cerr << "wrote " << (dir / "trials.csv").string() << ", "
+            << (dir / "conditions.json").string() << "\n";
   if (args.plot) Plot(dir);
   std::cout << (args.format == "json" ? json : ConditionsText(result));
   std::string failed;
   int n_failed = 0;
   for (const auto& rec : result.records) {
-    const std::string status = rec.summary.value("status", "error");
-    if (status == "ok") continue;
+    const experiment::TrialResult r = experiment::ResultFromJson(rec.summary);
+    if (r.status == "ok") continue;
     ++n_failed;
-    failed += "  " + rec.id + ": " + status + ": " + rec.summary.value("reason", "") + "\n";
+    failed += "  " + rec.id + ": " + r.status + ": " + r.reason + "\n";
   }
   if (n_failed > 0) {
     std::cerr << "sarnwalk: " << n_failed << " of " << result.records.size()
@@ -127,9 +127,9 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
 
 void AddExperimentCommand(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<ExperimentArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "experiment", "run one of the paper's experiments as a sweep of trials: " +
-                        experiment::ExperimentNames());
+  CLI::App* sub =
+      app.add_subcommand("experiment", "run one of the paper's experiments as a sweep of trials: " +
+                                           experiment::ExperimentNames());
   sub->add_option("name", args->name, "experiment: " + experiment::ExperimentNames())->required();
   sub->add_option("--trials", args->params.trials, "trials per condition (seeds 1..N)")
       ->transform(DecimalInteger(INT_MIN, INT_MAX))  // the range: ExperimentParams

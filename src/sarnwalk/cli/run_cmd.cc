@@ -54,6 +54,15 @@ std::string SummaryText(const std::string& json_text) {
   return out;
 }
 
+// "flat tetrapod, gap caterpillar, ...": each course's default gait.
+std::string CourseGaits() {
+  std::string s;
+  for (const auto& c : sim::CourseRegistry()) {
+    s += (s.empty() ? "" : ", ") + std::string(c.name) + " " + std::string(c.defaults.gait);
+  }
+  return s;
+}
+
 void Run(const RunArgs& args, Context& ctx) {
   experiment::TrialParams p = experiment::TrialDefaultsFor(args.course);
   io::Configure(p, args.config.file, EffectiveSets(args.config));
@@ -63,10 +72,12 @@ void Run(const RunArgs& args, Context& ctx) {
   p.course_params = args.params;
   p.record_series = !args.out.empty();
   const std::string robot_xml = experiment::ReadRobotModel(args.robot);
-  experiment::ValidateTrial(p);  // bad input fails here, before any model is trained or written
-  if (p.controller == "adaptive" && p.forward_model != "none") {
-    p.models = experiment::LoadOrTrainModels(p.forward_model, args.model, robot_xml,
-                                             [](const std::string& s) { std::cerr << s << "\n"; });
+  // bad input fails here, before any model is trained or written
+  experiment::ResolvedTrial trial = experiment::ResolveTrial(p);
+  if (trial.needs_models()) {
+    trial.UseModels(
+        experiment::LoadOrTrainModels(p.forward_model, args.model, robot_xml,
+                                      [](const std::string& s) { std::cerr << s << "\n"; }));
   }
 
   experiment::RecordingParams rec;
@@ -80,8 +91,7 @@ void Run(const RunArgs& args, Context& ctx) {
   rec.view = args.view == "side"    ? sim::kSideView
              : args.view == "front" ? sim::kFrontView
                                     : sim::kThreeQuarterView;
-  rec.label = p.course + " / " + p.controller + " / " +
-              (p.gait.empty() ? std::string(experiment::DefaultsOf(p.course).gait) : p.gait);
+  rec.label = p.course + " / " + p.controller + " / " + trial.gait();
   experiment::TrialRecorder recorder(rec);
 
   experiment::TrialHooks hooks;
@@ -94,11 +104,11 @@ void Run(const RunArgs& args, Context& ctx) {
   }
   if (recorder.active())
     hooks.on_tick = [&recorder](const sim::Simulation& s) { recorder.OnTick(s); };
-  const experiment::TrialResult result = experiment::RunTrial(p, robot_xml, hooks);
+  const experiment::TrialResult result = experiment::RunTrial(trial, robot_xml, hooks);
   if (tty) std::fprintf(stderr, "\n");
   for (const auto& path : recorder.Finish()) std::cerr << "wrote " << path.string() << "\n";
 
-  const std::string summary = experiment::SummaryJson(p, result);
+  const std::string summary = experiment::SummaryJson(trial, result);
   if (!args.out.empty()) {
     const std::filesystem::path dir(args.out);
     std::string rerun = "sarnwalk run " + p.course + " --config params.toml";
@@ -133,13 +143,11 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
       sub->add_option("--controller", args->controller, "controller: " + control::ControllerNames())
           ->capture_default_str(),
       "controller");
-  Shorthand(
-      args->config,
-      sub->add_option("--gait", args->gait,
-                      "gait: " + neural::GaitNames() +
-                          " (default: the course's: gap caterpillar, rough tetrapod, obstacle and "
-                          "stairs wave, flat tetrapod)"),
-      "gait");
+  Shorthand(args->config,
+            sub->add_option(
+                "--gait", args->gait,
+                "gait: " + neural::GaitNames() + " (default: the course's: " + CourseGaits() + ")"),
+            "gait");
   Shorthand(args->config,
             sub->add_option("--duration", args->duration, "simulated time, s (0, 3600]")
                 ->capture_default_str(),
@@ -147,12 +155,11 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--param", args->params, "course parameter name=value (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
-  Shorthand(
-      args->config,
-      sub->add_option("--seed", args->seed, "seed of the random terrain")
-          ->transform(DecimalInteger(0, std::numeric_limits<long long>::max()))
-          ->capture_default_str(),
-      "seed");
+  Shorthand(args->config,
+            sub->add_option("--seed", args->seed, "seed of the random terrain")
+                ->transform(DecimalInteger(0, std::numeric_limits<long long>::max()))
+                ->capture_default_str(),
+            "seed");
   sub->add_option("--out", args->out,
                   "folder for series.csv (sensors and motor commands per tick) and summary.json");
   sub->add_option("--format", args->format, "summary format on standard output")

@@ -13,24 +13,25 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// the adaptive controller with `forward_model` on `course`, seed `seed`, for `duration` s (the
+// experiment's --duration if it has one), ending at the goal.
 TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
-                          double duration, const ExperimentParams& e, const ModelProvider& models) {
+                          double duration, const ExperimentParams& e) {
   TrialParams p = ExperimentTrialDefaults(course, e);
   p.controller = "adaptive";
   p.forward_model = forward_model;
   p.seed = static_cast<std::uint64_t>(seed);
-  p.duration = duration;
+  p.duration = e.duration > 0 ? e.duration : duration;
   p.stop_at_goal = true;
-  if (forward_model != "none") p.models = models(forward_model);
   return p;
 }
 
 std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelProvider& models) {
   struct CourseRun {
-    const char* label;   // condition label (course name, or course with its parameters)
+    const char* label;  // condition label (course name, or course with its parameters)
     const char* course;
     std::vector<std::string> params;
-    double duration;     // s, default
+    double duration;  // s, default
   };
   const CourseRun runs[] = {{"gap", "gap", {}, 120},
                             {"gap-0.24", "gap", {"width=0.24", "width2=0"}, 120},
@@ -47,8 +48,8 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
         t.id = std::string(run.label) + "_" + fm + "_" + std::to_string(seed);
         t.labels = {{"course", run.label}, {"forward_model", fm}};
         std::vector<std::string> course_params = WithCourseParams(run.params, e);
-        t.params = AdaptiveTrial(run.course, fm, seed, e.duration > 0 ? e.duration : run.duration,
-                                 e, models);
+        t.params = AdaptiveTrial(run.course, fm, seed, run.duration, e);
+        if (std::string_view(fm) != "none") t.params.models = models(fm);
         t.params.course_params = std::move(course_params);
         out.push_back(std::move(t));
       }
@@ -67,7 +68,8 @@ std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvid
         t.labels = {{"forward_model", fm}, {"elasticity", elasticity}};
         std::vector<std::string> course_params =
             WithCourseParams({"max_height=0.08", std::string("elasticity=") + elasticity}, e);
-        t.params = AdaptiveTrial("rough", fm, seed, e.duration > 0 ? e.duration : 300, e, models);
+        t.params = AdaptiveTrial("rough", fm, seed, 300, e);
+        t.params.models = models(fm);
         t.params.gait = "tetrapod";
         t.params.course_params = std::move(course_params);
         out.push_back(std::move(t));
@@ -79,6 +81,45 @@ std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvid
 
 double Json(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
+}
+
+// the conditions of `plan` (its trials grouped by experiment.group_by, in the order they first
+// appear) with the outcomes of their records: trials, successes, errors and the success times.
+std::vector<ConditionSummary> Summarize(const ExperimentEntry& experiment,
+                                        const std::vector<SweepTrial>& plan,
+                                        const std::vector<SweepRecord>& records) {
+  std::vector<ConditionSummary> conditions;
+  std::map<std::vector<std::string>, size_t> index;
+  std::vector<std::vector<double>> times;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    std::vector<std::string> key;
+    for (auto label : experiment.group_by) key.push_back(plan[i].labels.at(std::string(label)));
+    auto [it, fresh] = index.try_emplace(key, conditions.size());
+    if (fresh) {
+      ConditionSummary c;
+      for (size_t k = 0; k < key.size(); ++k) c.labels.emplace_back(experiment.group_by[k], key[k]);
+      conditions.push_back(c);
+      times.emplace_back();
+    }
+    ConditionSummary& c = conditions[it->second];
+    const TrialResult r = ResultFromJson(records[i].summary);
+    ++c.trials;
+    if (r.status == "error" || r.status == "unstable") ++c.errors;
+    if (r.success) {
+      ++c.successes;
+      times[it->second].push_back(r.traverse_time_s);
+    }
+  }
+  for (size_t k = 0; k < conditions.size(); ++k) {
+    const auto& t = times[k];
+    double mean = 0, var = 0;
+    for (double v : t) mean += v / static_cast<double>(t.size());
+    for (double v : t) var += (v - mean) * (v - mean);
+    conditions[k].mean_time_s = t.empty() ? kNaN : mean;
+    conditions[k].sd_time_s =
+        t.size() < 2 ? kNaN : std::sqrt(var / static_cast<double>(t.size() - 1));
+  }
+  return conditions;
 }
 
 }  // namespace
@@ -130,11 +171,14 @@ std::vector<std::string> WithCourseParams(const std::vector<std::string>& condit
 
 const std::vector<ExperimentEntry>& ExperimentRegistry() {
   static const std::vector<ExperimentEntry> kExperiments = {
-      {"behaviours", "every default course with the SARN forward models and without",
-       {"course", "forward_model"}, &PlanBehaviours},
+      {"behaviours",
+       "every default course with the SARN forward models and without",
+       {"course", "forward_model"},
+       &PlanBehaviours},
       {"elastic-terrain",
        "uneven terrain at elasticity 1, 5, 10: SARN vs adaptive-neuron forward models (Fig. 9)",
-       {"forward_model", "elasticity"}, &PlanElastic},
+       {"forward_model", "elasticity"},
+       &PlanElastic},
   };
   return kExperiments;
 }
@@ -154,18 +198,14 @@ const ExperimentEntry& FindExperiment(std::string_view name) {
 
 ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
                                const ModelProvider& models, const std::string& robot_xml,
-                               const std::filesystem::path& records,
-                               const std::function<void(int, int)>& progress) {
+                               const SweepOutput& output) {
   ExperimentParams p = params;
   Validate(p);
   // bad input fails before any model is loaded or trained and before any trial runs
   const ModelProvider no_models = [](const std::string&) {
     return std::shared_ptr<const forward_model::LegModels>();
   };
-  for (SweepTrial& t : experiment.plan(p, no_models)) {
-    t.params.forward_model = "none";  // the models are checked when they are loaded
-    ValidateTrial(t.params);
-  }
+  for (const SweepTrial& t : experiment.plan(p, no_models)) ValidateTrial(t.params);
   const std::vector<SweepTrial> plan = experiment.plan(p, models);
   ExperimentResult result;
   result.name = std::string(experiment.name);
@@ -173,38 +213,8 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
   result.params["config_file"] = p.config_file.string();
   result.params["sets"] = p.sets;
   result.params["course_params"] = p.course_params;
-  result.records = RunSweep(plan, robot_xml, p.jobs, records, progress);
-
-  std::map<std::vector<std::string>, size_t> index;
-  std::vector<std::vector<double>> times;
-  for (size_t i = 0; i < plan.size(); ++i) {
-    std::vector<std::string> key;
-    for (auto label : experiment.group_by) key.push_back(plan[i].labels.at(std::string(label)));
-    auto [it, fresh] = index.try_emplace(key, result.conditions.size());
-    if (fresh) {
-      ConditionSummary c;
-      for (size_t k = 0; k < key.size(); ++k) c.labels.emplace_back(experiment.group_by[k], key[k]);
-      result.conditions.push_back(c);
-      times.emplace_back();
-    }
-    ConditionSummary& c = result.conditions[it->second];
-    const nlohmann::json& s = result.records[i].summary;
-    ++c.trials;
-    const std::string status = s.value("status", "error");
-    if (status == "error" || status == "unstable") ++c.errors;
-    if (s.value("success", false)) {
-      ++c.successes;
-      times[it->second].push_back(Json(s, "traverse_time_s"));
-    }
-  }
-  for (size_t k = 0; k < result.conditions.size(); ++k) {
-    const auto& t = times[k];
-    double mean = 0, var = 0;
-    for (double v : t) mean += v / static_cast<double>(t.size());
-    for (double v : t) var += (v - mean) * (v - mean);
-    result.conditions[k].mean_time_s = t.empty() ? kNaN : mean;
-    result.conditions[k].sd_time_s = t.size() < 2 ? kNaN : std::sqrt(var / static_cast<double>(t.size() - 1));
-  }
+  result.records = RunSweep(plan, robot_xml, p.jobs, output.records, output.progress);
+  result.conditions = Summarize(experiment, plan, result.records);
   return result;
 }
 
@@ -215,25 +225,26 @@ std::string TrialsCsv(const ExperimentResult& result) {
     for (const auto& [k, v] : result.records[0].summary["labels"].items()) labels.push_back(k);
   }
   for (const auto& l : labels) out += "," + l;
-  out += ",seed,status,success,traverse_time_s,distance_m,fell,reason\n";
-  for (const auto& r : result.records) {
-    const auto& s = r.summary;
-    out += r.id;
+  out += ",seed";
+  for (const auto& column : ResultTableColumns()) out += "," + column;
+  out += "\n";
+  const auto number = [](double v) { return std::isfinite(v) ? FormatNumber(v) : std::string(); };
+  for (const auto& rec : result.records) {
+    const auto& s = rec.summary;
+    out += rec.id;
     for (const auto& l : labels) out += "," + s["labels"].value(l, "");
-    auto num = [&](const char* key) {
-      const double v = Json(s, key);
-      return std::isfinite(v) ? FormatNumber(v) : std::string();
-    };
-    std::string reason = s.value("reason", "");
-    if (reason.empty() && !s.value("success", false)) {  // ran to the end without reaching the goal
-      reason = "timeout: goal not reached in " + num("sim_time_s") + " s";
+    out += "," + number(Json(s, "seed"));
+    TrialResult r = ResultFromJson(s);
+    if (r.reason.empty() && !r.success) {  // ran to the end without reaching the goal
+      r.reason = "timeout: goal not reached in " + number(r.sim_time_s) + " s";
     }
-    for (char& ch : reason) {
-      if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
+    for (std::string cell : ResultTableCells(r)) {
+      for (char& ch : cell) {
+        if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
+      }
+      out += "," + cell;
     }
-    out += "," + num("seed") + "," + s.value("status", "error") + "," +
-           (s.value("success", false) ? "1" : "0") + "," + num("traverse_time_s") + "," +
-           num("distance_m") + "," + (s.value("fell", false) ? "1" : "0") + "," + reason + "\n";
+    out += "\n";
   }
   return out;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's experiments as named sweeps (STYLE.md item 11: one list, looked up by name):
+// The paper's experiments as named sweeps (one list, looked up by name):
 //
 //   behaviours       every default course (gap, rough, obstacle, stairs, flat), the 0.24 m gap
 //                    of the authors' gap simulation ("gap-0.24", where the trunk alone no longer
@@ -41,8 +41,11 @@ struct ExperimentParams {
   void Visit(V& v) {
     v("trials", trials, {.lo = 1, .hi = 10000, .doc = "trials per condition (seeds 1..N)"});
     v("jobs", jobs, {.lo = 0, .hi = 1024, .doc = "worker threads (0 = all cores)"});
-    v("duration", duration, {.unit = "s", .lo = 0.0, .hi = 3600.0,
-                             .doc = "simulated time per trial (0 = the experiment's default)"});
+    v("duration", duration,
+      {.unit = "s",
+       .lo = 0.0,
+       .hi = 3600.0,
+       .doc = "simulated time per trial (0 = the experiment's default)"});
   }
 };
 
@@ -61,9 +64,9 @@ struct ConditionSummary {
   std::vector<std::pair<std::string, std::string>> labels;  // the condition's labels, in order
   int trials = 0;
   int successes = 0;
-  int errors = 0;                 // trials that ended with status "error" or "unstable"
-  double mean_time_s = 0;         // mean success time over successful trials (NaN if none)
-  double sd_time_s = 0;           // sample standard deviation (NaN if fewer than 2)
+  int errors = 0;          // trials that ended with status "error" or "unstable"
+  double mean_time_s = 0;  // mean success time over successful trials (NaN if none)
+  double sd_time_s = 0;    // sample standard deviation (NaN if fewer than 2)
 };
 
 struct ExperimentResult {
@@ -91,19 +94,26 @@ std::string ExperimentNames();
 // throws UserError listing the valid names.
 const ExperimentEntry& FindExperiment(std::string_view name);
 
-// plans, runs (records under `records`, may be empty) and summarizes an experiment.
+// where an experiment's sweep keeps its records and whom it tells how far it is.
+struct SweepOutput {
+  std::filesystem::path records;  // the records folder; "" = no records (and no reuse)
+  // (trials done, trials in all), called from worker threads (serialized); may be empty
+  std::function<void(int, int)> progress;
+};
+
+// plans, runs and summarizes an experiment.
 ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
                                const ModelProvider& models, const std::string& robot_xml,
-                               const std::filesystem::path& records,
-                               const std::function<void(int, int)>& progress = {});
+                               const SweepOutput& output);
 
-// CSV of all trials: id, the labels, seed, status, success, traverse_time_s, distance_m, fell,
-// reason (why a failed trial failed: its fall or instability, or "timeout: goal not reached in
-// T s" for one that ran to the end).
+// CSV of all trials: id, the labels, seed, then the result's table fields (trial_result.h:
+// status, success, traverse_time_s, distance_m, fell, reason), read from each record's summary;
+// the reason says why a failed trial failed: its fall or instability, or "timeout: goal not
+// reached in T s" for one that ran to its end (commas, quotes and line breaks in it become ';').
 std::string TrialsCsv(const ExperimentResult& result);
 // {"experiment": name, "conditions": [{labels..., "trials", "successes", ...}]}; the time fields
-// are named as in the issue (mean_traverse_time_s for behaviours; mean_success_time_s and
-// sd_success_time_s for elastic-terrain).
+// are named for what each experiment measures (mean_traverse_time_s for behaviours;
+// mean_success_time_s and sd_success_time_s for elastic-terrain).
 std::string ConditionsJson(const ExperimentResult& result);
 
 }  // namespace sarnwalk::experiment

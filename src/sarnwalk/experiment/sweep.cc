@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "sarnwalk/common/error.h"
@@ -19,25 +20,78 @@
 namespace sarnwalk::experiment {
 namespace {
 
+// what every trial of a sweep shares: the robot model and the hashes of it and of the forward
+// models (computed once per model set), and the records folder ("" = none).
+struct SweepContext {
+  const std::string& robot_xml;
+  std::string robot_hash;
+  std::map<const forward_model::LegModels*, std::string> models_hash;
+  std::filesystem::path records;
+};
+
 // the parameters that make a trial what it is (for reuse checks): the trial parameters, the
-// course's resolved parameters (so a changed course default is a different trial), and hashes of
-// the robot model text and of the forward models (a retrained model is a different trial).
-nlohmann::json ParamsJson(const SweepTrial& t, const std::string& robot_hash,
-                          const std::string& models_hash) {
+// course's resolved parameters (so a changed course default is a different trial; null for a trial
+// that does not resolve), and hashes of the robot model text and of the forward models (a
+// retrained model is a different trial).
+nlohmann::json ParamsJson(const SweepTrial& t, const ResolvedTrial* trial,
+                          const SweepContext& ctx) {
   TrialParams p = t.params;
   nlohmann::json j = io::ToJson(Flatten(p));
   j["course_params"] = t.params.course_params;
-  try {
-    const std::unique_ptr<sim::Course> course = sim::MakeCourse(p.course, p.course_params);
-    j["course_resolved"] = io::ToJson(course->Fields());
-  } catch (const std::exception&) {
-    j["course_resolved"] = nullptr;  // a bad course: the trial reports it
-  }
-  j["robot_fnv1a"] = robot_hash;
-  j["models_fnv1a"] = models_hash;
+  j["course_resolved"] = trial ? io::ToJson(trial->course->Fields()) : nlohmann::json();
+  j["robot_fnv1a"] = ctx.robot_hash;
+  const auto* m = t.params.models.get();
+  j["models_fnv1a"] = m ? ctx.models_hash.at(m) : "none";
   j["sarnwalk_commit"] = kCommit;  // the code that ran it (version.h)
   j["labels"] = t.labels;
   return j;
+}
+
+// the summary of a trial run now: SummaryJson, or status "error" with the reason if it threw.
+nlohmann::json RunForSummary(const std::optional<ResolvedTrial>& trial, const std::string& error,
+                             const std::string& robot_xml) {
+  std::string reason = error;
+  if (trial) {
+    try {
+      return nlohmann::json::parse(SummaryJson(*trial, RunTrial(*trial, robot_xml)));
+    } catch (const std::exception& e) {
+      reason = e.what();
+    }
+  }
+  return {{"status", "error"}, {"reason", reason}, {"success", false}};
+}
+
+// one trial of a sweep: its record reused if there is one to reuse, else run and written.
+SweepRecord RunSweepTrial(const SweepTrial& t, const SweepContext& ctx) {
+  SweepRecord rec;
+  rec.id = t.id;
+  std::optional<ResolvedTrial> trial;
+  std::string error;
+  try {
+    trial.emplace(ResolveTrial(t.params));
+  } catch (const std::exception& e) {
+    error = e.what();  // a bad trial is recorded with its reason
+  }
+  const nlohmann::json params = ParamsJson(t, trial ? &*trial : nullptr, ctx);
+  const std::filesystem::path file = ctx.records.empty() ? "" : ctx.records / (t.id + ".json");
+  if (!file.empty() && std::filesystem::exists(file)) {
+    try {
+      if (auto old = ReusableRecord(io::ReadFile(file), params)) {
+        rec.summary = std::move(*old);
+        rec.reused = true;
+        return rec;
+      }
+    } catch (const std::exception&) {
+      // unreadable file: run the trial again
+    }
+  }
+  rec.summary = RunForSummary(trial, error, ctx.robot_xml);
+  rec.summary["id"] = t.id;
+  rec.summary["labels"] = t.labels;
+  rec.summary["params"] = params;
+  rec.summary["checksum"] = RecordChecksum(rec.summary);
+  if (!file.empty()) io::WriteFileAtomic(file, rec.summary.dump(1) + "\n");
+  return rec;
 }
 
 }  // namespace
@@ -76,8 +130,9 @@ int EffectiveJobs(int jobs) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
-                                  int jobs, const std::filesystem::path& records,
+std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials,
+                                  const std::string& robot_xml, int jobs,
+                                  const std::filesystem::path& records,
                                   const std::function<void(int, int)>& progress) {
   std::unique_ptr<io::DirectoryLock> folder_lock;  // one sweep at a time in a records folder
   if (!records.empty()) {
@@ -85,65 +140,32 @@ std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const s
     folder_lock = std::make_unique<io::DirectoryLock>(records);
     folder_lock->RemoveStaleTemporaries();
   }
+  SweepContext ctx{robot_xml, HexU64(Fnv1a64(robot_xml)), {}, records};
+  for (const SweepTrial& t : trials) {
+    const forward_model::LegModels* m = t.params.models.get();
+    if (m != nullptr && !ctx.models_hash.count(m)) {
+      ctx.models_hash[m] = HexU64(Fnv1a64(forward_model::SerializeLegModels(*m)));
+    }
+  }
   std::vector<SweepRecord> out(trials.size());
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   const int total = static_cast<int>(trials.size());
-  const std::string robot_hash = HexU64(Fnv1a64(robot_xml));
-  std::map<const forward_model::LegModels*, std::string> models_hash;  // once per model set
-  for (const SweepTrial& t : trials) {
-    const forward_model::LegModels* m = t.params.models.get();
-    if (m != nullptr && !models_hash.count(m)) {
-      models_hash[m] = HexU64(Fnv1a64(forward_model::SerializeLegModels(*m)));
-    }
-  }
-
   // a record that cannot be written stops the sweep: the first such error is kept, the workers
   // take no further trial, and it is raised in the calling thread once they have all stopped
   std::exception_ptr write_error;
   std::mutex error_mutex;
-  auto run_trials = [&] {
-    for (size_t i = next++; i < trials.size(); i = next++) {
-      const SweepTrial& t = trials[i];
-      SweepRecord& rec = out[i];
-      rec.id = t.id;
-      const auto* m = t.params.models.get();
-      const nlohmann::json params = ParamsJson(t, robot_hash, m ? models_hash.at(m) : "none");
-      const std::filesystem::path file = records.empty() ? "" : records / (t.id + ".json");
-      if (!file.empty() && std::filesystem::exists(file)) {
-        try {
-          if (auto old = ReusableRecord(io::ReadFile(file), params)) {
-            rec.summary = std::move(*old);
-            rec.reused = true;
-          }
-        } catch (const std::exception&) {
-          // unreadable file: run the trial again
-        }
-      }
-      if (!rec.reused) {
-        try {
-          const TrialResult r = RunTrial(t.params, robot_xml);
-          rec.summary = nlohmann::json::parse(SummaryJson(t.params, r));
-        } catch (const std::exception& e) {
-          rec.summary = {{"status", "error"}, {"reason", e.what()}, {"success", false}};
-        }
-        rec.summary["id"] = t.id;
-        rec.summary["labels"] = t.labels;
-        rec.summary["params"] = params;
-        rec.summary["checksum"] = RecordChecksum(rec.summary);
-        if (!file.empty()) io::WriteFileAtomic(file, rec.summary.dump(1) + "\n");
-      }
-      const int d = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(d, total);
-      }
-    }
-  };
   auto work = [&] {
     try {
-      run_trials();
+      for (size_t i = next++; i < trials.size(); i = next++) {
+        out[i] = RunSweepTrial(trials[i], ctx);
+        const int d = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          progress(d, total);
+        }
+      }
     } catch (...) {
       std::lock_guard<std::mutex> lock(error_mutex);
       if (!write_error) write_error = std::current_exception();

@@ -1,9 +1,10 @@
 #pragma once
-// A sweep runs many independent trials (STYLE.md item 12: a sweep never loses a trial):
+// A sweep runs many independent trials, and never loses one:
 //   - trials run on `jobs` threads; each trial is seeded by its parameters alone, so results do not
 //     depend on the number of jobs or the order in which threads finish;
-//   - each trial writes its own record <records>/<id>.json atomically (its summary, see
-//     trial.h SummaryJson, plus the id and its labels);
+//   - each trial is resolved once (trial.h ResolveTrial) and writes its own record
+//     <records>/<id>.json atomically (its summary, see trial.h SummaryJson, plus the id, its
+//     labels, its parameters and a checksum);
 //   - a failed trial (bad parameters, instability, fall) is recorded with its status and reason,
 //     never re-raised; the other trials go on;
 //   - one sweep at a time uses a records folder: it is locked (records/.lock) for the whole sweep,
@@ -19,12 +20,11 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sarnwalk/experiment/trial.h"
 
@@ -61,10 +61,11 @@ std::string RecordChecksum(const nlohmann::json& record);
 // only if its trial ended with status "ok" and it was written for the same parameters: the trial
 // parameters, the course's resolved parameters (defaults included), the FNV-1a hashes of the robot
 // model text and of the forward models, and the sarnwalk commit. An edit of an uncommitted tree
-// keeps the commit ("+dirty"): run with a fresh `records` directory then. `progress(done, total)` is called from worker threads
-// (serialized). Returns the records in the order of `trials`.
-std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials, const std::string& robot_xml,
-                                  int jobs, const std::filesystem::path& records,
+// keeps the commit ("+dirty"): run with a fresh `records` directory then. `progress(done, total)`
+// is called from worker threads (serialized). Returns the records in the order of `trials`.
+std::vector<SweepRecord> RunSweep(const std::vector<SweepTrial>& trials,
+                                  const std::string& robot_xml, int jobs,
+                                  const std::filesystem::path& records,
                                   const std::function<void(int, int)>& progress = {});
 
 }  // namespace sarnwalk::experiment

@@ -1,9 +1,6 @@
 #include "sarnwalk/experiment/trial.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -14,39 +11,28 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/rng.h"
 #include "sarnwalk/control/adaptive_controller.h"
-#include "sarnwalk/control/controller.h"
 #include "sarnwalk/experiment/provenance.h"
+#include "sarnwalk/experiment/trial_metrics.h"
+#include "sarnwalk/experiment/trial_rules.h"
 #include "sarnwalk/io/config.h"
-#include "sarnwalk/sim/course.h"
+#include "sarnwalk/neural/gaits.h"
 
 namespace sarnwalk::experiment {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-control::ControllerConfig ControllerConfigOf(const TrialParams& p) {
-  const CourseDefaults& d = DefaultsOf(p.course);
-  control::ControllerConfig c;
-  c.gait = p.gait.empty() ? std::string(d.gait) : p.gait;
-  c.control_period = p.sim.control_period;
-  c.warmup_ticks = p.warmup_ticks;
-  c.reflex = p.reflex;
-  c.reflex.backbone = p.backbone == "auto" ? std::string(d.backbone) : p.backbone;
-  c.gap = p.gap;
-  c.climb = p.climb;
-  if (p.controller == "adaptive" && p.forward_model != "none") {
-    if (!p.models) {
-      throw UserError(
-          "the adaptive controller needs trained forward models (--model FILE), or "
-          "--forward-model none for the control condition");
-    }
-    if ((*p.models)[0]->name() != p.forward_model) {
-      throw UserError("the forward models are of kind '" + std::string((*p.models)[0]->name()) +
-                      "', but --forward-model is '" + p.forward_model + "'");
-    }
-    c.forward_models = p.models.get();
+// what making the controller would refuse, checked without making it: its name and its gait. The
+// rest that the controllers' constructors check is checked with the trial parameters (their
+// ranges and choices: the reflex, gap and climb sections, the backbone mode, the control period);
+// the walking direction is always forward.
+void CheckController(const std::string& name, const std::string& gait) {
+  const auto& controllers = control::ControllerRegistry();
+  if (std::none_of(controllers.begin(), controllers.end(),
+                   [&](const control::ControllerEntry& c) { return c.name == name; })) {
+    throw UserError("unknown controller '" + name + "'; valid: " + control::ControllerNames());
   }
-  return c;
+  neural::GaitMi(gait);  // throws for an unknown gait, listing the gaits
 }
 
 void AppendRow(const SensorFrame& s, const MotorCommand& cmd, std::vector<double>& row) {
@@ -74,27 +60,148 @@ sim::CourseWorld PlaceStart(const sim::CourseWorld& world, const TrialParams& p)
   return placed;
 }
 
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+// one running trial: its world, controller and simulation, the metrics and the rules.
+class TrialRun {
+ public:
+  TrialRun(const ResolvedTrial& trial, const std::string& robot_xml, const TrialHooks& hooks);
+  // one control tick; false once the trial has ended (duration, instability, fall, goal).
+  bool Tick();
+  // the result of the ticks so far (without the wall-clock fields).
+  TrialResult Finish();
+
+ private:
+  // the controller and the simulation at the start of the trial; the first sensor frame.
+  static SensorFrame Start(control::Controller& controller, sim::Simulation& sim) {
+    controller.Reset();
+    return sim.Reset();
+  }
+  void Record(const MotorCommand& command);
+
+  const TrialParams& p_;
+  const TrialHooks& hooks_;
+  const sim::CourseWorld world_;
+  const std::unique_ptr<control::Controller> controller_;
+  sim::Simulation sim_;
+  const long max_ticks_;
+  SensorFrame frame_;
+  TrialMetrics metrics_;
+  const FallRule fall_;
+  TrialResult r_;
+  std::vector<double> sinks_, row_;
+};
+
+TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
+                   const TrialHooks& hooks)
+    : p_(trial.params),
+      hooks_(hooks),
+      world_(trial.course->Build(p_.seed)),
+      controller_(control::MakeController(p_.controller, trial.controller)),
+      // the goal (exit square, goal line) stays the course's; only the robot's start pose moves
+      sim_(robot_xml, PlaceStart(world_, p_), p_.sim),
+      max_ticks_(std::lround(p_.duration / p_.sim.control_period)),
+      frame_(Start(*controller_, sim_)),
+      metrics_(frame_),
+      fall_(p_.fall_tilt_deg, p_.fall_drop, frame_.body_position[2], world_.drop_allowance) {
+  r_.goal_x_m = world_.goal_x;
+  r_.traverse_time_s = kNaN;
+  r_.fall_time_s = kNaN;
+  if (p_.record_series) {
+    r_.series.columns = SeriesColumns();
+    r_.series.rows.reserve(static_cast<size_t>(max_ticks_ + 1));
+    Record(sim_.command());
+  }
+  if (hooks_.on_tick) hooks_.on_tick(sim_);
+}
+
+void TrialRun::Record(const MotorCommand& command) {
+  AppendRow(frame_, command, row_);
+  r_.series.rows.push_back(row_);
+}
+
+bool TrialRun::Tick() {
+  if (r_.ticks >= max_ticks_) return false;
+  const MotorCommand& command = controller_->Step(frame_);
+  frame_ = sim_.Step(command);
+  if (sim_.status() != sim::SimStatus::kOk) {
+    r_.status = "unstable";
+    r_.reason = sim_.status_reason();
+    return false;
+  }
+  ++r_.ticks;
+  if (p_.record_series) Record(command);
+  sim_.FootPenetrations(sinks_);
+  metrics_.AddTick(frame_, sinks_);
+  if (hooks_.on_tick) hooks_.on_tick(sim_);
+  if (hooks_.progress && hooks_.progress_every > 0 && r_.ticks % hooks_.progress_every == 0) {
+    hooks_.progress(frame_.time, p_.duration);
+  }
+  if (std::string fall = fall_.Check(frame_); !fall.empty()) {
+    r_.fell = true;
+    r_.fall_time_s = frame_.time;
+    r_.reason = std::move(fall);
+    return false;
+  }
+  if (!r_.success && AtGoal(world_, frame_)) {
+    r_.success = true;
+    r_.traverse_time_s = frame_.time;
+    if (p_.stop_at_goal) return false;
+  }
+  return true;
+}
+
+TrialResult TrialRun::Finish() {
+  metrics_.WriteTo(frame_, r_);
+  r_.warnings = sim_.warning_count();
+  return std::move(r_);
+}
 
 }  // namespace
 
-const CourseDefaults& DefaultsOf(std::string_view course) {
-  for (const auto& d : kCourseDefaults) {
-    if (d.course == course) return d;
+bool ResolvedTrial::needs_models() const {
+  return params.controller == "adaptive" && params.forward_model != "none";
+}
+
+void ResolvedTrial::UseModels(std::shared_ptr<const forward_model::LegModels> models) {
+  const std::string kind((*models)[0]->name());
+  if (kind != params.forward_model) {
+    throw UserError("the forward models are of kind '" + kind + "', but --forward-model is '" +
+                    params.forward_model + "'");
   }
-  return kCourseDefaults[0];
+  params.models = std::move(models);
+  controller.forward_models = params.models.get();
 }
 
 TrialParams TrialDefaultsFor(std::string_view course) {
+  const auto& sets = sim::FindCourse(course).defaults.sets;
   TrialParams p;
-  std::vector<std::string> sets;
-  for (std::string_view s : DefaultsOf(course).sets) {
-    if (!s.empty()) sets.emplace_back(s);
-  }
-  io::Configure(p, {}, sets);
+  io::Configure(p, {}, std::vector<std::string>(sets.begin(), sets.end()));
   p.course = std::string(course);
   return p;
 }
+
+ResolvedTrial ResolveTrial(const TrialParams& params) {
+  ResolvedTrial t;
+  t.params = params;
+  Validate(t.params);
+  t.course = sim::MakeCourse(params.course, params.course_params);
+  const sim::CourseDefaults& defaults = sim::FindCourse(params.course).defaults;
+  control::ControllerConfig& c = t.controller;
+  c.gait = params.gait.empty() ? std::string(defaults.gait) : params.gait;
+  c.control_period = params.sim.control_period;
+  c.warmup_ticks = params.warmup_ticks;
+  c.reflex = params.reflex;
+  c.reflex.backbone = params.backbone == "auto" ? std::string(defaults.backbone) : params.backbone;
+  c.gap = params.gap;
+  c.climb = params.climb;
+  CheckController(params.controller, c.gait);
+  if (t.needs_models()) {
+    control::GaitSlot(c.gait);  // throws for a gait the forward models are not trained for
+    if (params.models) t.UseModels(params.models);
+  }
+  return t;
+}
+
+void ValidateTrial(const TrialParams& params) { ResolveTrial(params); }
 
 std::vector<std::string> SeriesColumns() {
   std::vector<std::string> c = {"time_s", "x", "y", "z", "roll", "pitch", "yaw"};
@@ -107,176 +214,46 @@ std::vector<std::string> SeriesColumns() {
   return c;
 }
 
-void ValidateTrial(const TrialParams& params) {
-  TrialParams copy = params;
-  Validate(copy);
-  sim::MakeCourse(params.course, params.course_params);
-  // forward models not yet loaded (the caller loads or trains them after this check): everything
-  // else of the controller is checked now, with the control condition's, and the gait must be one
-  // the models are trained for
-  const bool models_later = copy.controller == "adaptive" && copy.forward_model != "none" &&
-                            !copy.models;
-  if (models_later) copy.forward_model = "none";
-  const control::ControllerConfig config = ControllerConfigOf(copy);
-  control::MakeController(copy.controller, config);
-  if (models_later) control::GaitSlot(config.gait);
+TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,
+                     const TrialHooks& hooks) {
+  if (trial.needs_models() && trial.controller.forward_models == nullptr) {
+    throw UserError(
+        "the adaptive controller needs trained forward models (--model FILE), or "
+        "--forward-model none for the control condition");
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  TrialRun run(trial, robot_xml, hooks);
+  while (run.Tick()) {
+  }
+  TrialResult r = run.Finish();
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  if (hooks.progress) hooks.progress(r.sim_time_s, trial.params.duration);
+  return r;
 }
 
 TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
                      const TrialHooks& hooks) {
-  ValidateTrial(params);
-  const auto wall_start = std::chrono::steady_clock::now();
-  const sim::CourseWorld world =
-      sim::MakeCourse(params.course, params.course_params)->Build(params.seed);
-  auto controller = control::MakeController(params.controller, ControllerConfigOf(params));
-  // the goal (exit square, goal line) stays the course's; only the robot's start pose moves
-  sim::Simulation sim(robot_xml, PlaceStart(world, params), params.sim);
-
-  TrialResult r;
-  r.goal_x = world.goal_x;
-  r.traverse_time_s = kNaN;
-  r.fall_time_s = kNaN;
-  const mjModel* m = sim.model();
-  std::vector<char> is_foot_body(static_cast<size_t>(m->nbody), 0);
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    is_foot_body[sim.foot_body_id(static_cast<Leg>(leg))] = 1;
-
-  const long max_ticks = std::lround(params.duration / params.sim.control_period);
-  std::vector<double> row;
-  if (params.record_series) {
-    r.series.columns = SeriesColumns();
-    r.series.rows.reserve(static_cast<size_t>(max_ticks + 1));
-  }
-
-  controller->Reset();
-  SensorFrame frame = sim.Reset();
-  const std::array<double, 3> start = frame.body_position;
-  const double start_yaw = frame.body_rpy[2];
-  const double tilt_limit = params.fall_tilt_deg * std::numbers::pi / 180.0;
-  double sink_sum = 0.0, contact_sum = 0.0;
-  long sink_count = 0;
-  if (params.record_series) {
-    AppendRow(frame, sim.command(), row);
-    r.series.rows.push_back(row);
-  }
-  if (hooks.on_tick) hooks.on_tick(sim);
-
-  for (long tick = 0; tick < max_ticks; ++tick) {
-    const MotorCommand& command = controller->Step(frame);
-    frame = sim.Step(command);
-    if (sim.status() != sim::SimStatus::kOk) {
-      r.status = "unstable";
-      r.reason = sim.status_reason();
-      break;
-    }
-    ++r.ticks;
-    if (params.record_series) {
-      AppendRow(frame, command, row);
-      r.series.rows.push_back(row);
-    }
-    const mjData* d = sim.data();
-    for (int c = 0; c < d->ncon; ++c) {
-      const mjContact& con = d->contact[c];
-      if (is_foot_body[m->geom_bodyid[con.geom1]] || is_foot_body[m->geom_bodyid[con.geom2]]) {
-        const double sink = std::max(0.0, -con.dist);
-        sink_sum += sink;
-        ++sink_count;
-        r.max_foot_sink_m = std::max(r.max_foot_sink_m, sink);
-      }
-    }
-    for (double fc : frame.foot_contact) contact_sum += fc;
-    r.max_abs_roll_rad = std::max(r.max_abs_roll_rad, std::abs(frame.body_rpy[0]));
-    r.max_abs_pitch_rad = std::max(r.max_abs_pitch_rad, std::abs(frame.body_rpy[1]));
-    if (hooks.on_tick) hooks.on_tick(sim);
-    if (hooks.progress && hooks.progress_every > 0 && r.ticks % hooks.progress_every == 0) {
-      hooks.progress(frame.time, params.duration);
-    }
-    const bool tipped =
-        std::abs(frame.body_rpy[0]) > tilt_limit || std::abs(frame.body_rpy[1]) > tilt_limit;
-    // below the start height (less the course's walkable ground below the start)
-    const bool dropped =
-        frame.body_position[2] < start[2] - params.fall_drop - world.drop_allowance;
-    if (tipped || dropped) {
-      r.fell = true;
-      r.fall_time_s = frame.time;
-      r.reason = tipped ? "fell: body tilt beyond " + FormatNumber(params.fall_tilt_deg) + " deg"
-                        : "fell: body dropped more than " + FormatNumber(params.fall_drop) +
-                              " m below its start height";
-      break;
-    }
-    if (!r.success && sim::ReachedGoal(world, frame.body_position[0], frame.body_position[1],
-                                       frame.body_position[2])) {
-      r.success = true;
-      r.traverse_time_s = frame.time;
-      if (params.stop_at_goal) break;
-    }
-  }
-
-  r.sim_time_s = frame.time;
-  r.distance_m = frame.body_position[0] - start[0];
-  r.lateral_drift_m = frame.body_position[1] - start[1];
-  r.heading_change_rad = std::remainder(frame.body_rpy[2] - start_yaw, 2.0 * std::numbers::pi);
-  r.mean_speed_m_s = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
-  r.mean_foot_sink_m = sink_count > 0 ? sink_sum / static_cast<double>(sink_count) : 0.0;
-  r.mean_foot_contact = r.ticks > 0 ? contact_sum / static_cast<double>(r.ticks * kNumLegs) : 0.0;
-  r.warnings = sim.warning_count();
-  r.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
-  if (hooks.progress) hooks.progress(frame.time, params.duration);
-  return r;
+  return RunTrial(ResolveTrial(params), robot_xml, hooks);
 }
 
-std::string SummaryJson(const TrialParams& params, const TrialResult& r) {
-  nlohmann::json j;
-  j["course"] = params.course;
-  nlohmann::json cp = nlohmann::json::object();
-  {
-    auto course = sim::MakeCourse(params.course, params.course_params);
-    for (const auto& f : course->Fields()) {
-      if (f.kind == FieldKind::kInt) {
-        cp[f.path] = *static_cast<int*>(f.ptr);
-      } else if (f.kind == FieldKind::kDouble) {
-        cp[f.path] = *static_cast<double*>(f.ptr);
-      } else {
-        cp[f.path] = f.ValueText();
-      }
-    }
-  }
-  j["course_params"] = cp;
+std::string SummaryJson(const ResolvedTrial& trial, const TrialResult& result) {
+  const TrialParams& p = trial.params;
+  nlohmann::json j = ResultJson(result);
+  j["course"] = p.course;
+  j["course_params"] = io::ToJson(trial.course->Fields());
   j["provenance"] = Provenance();
-  TrialParams effective = params;
-  j["trial_params"] = io::ToJson(Flatten(effective));  // every key of `run --show-config`
-  j["controller"] = params.controller;
-  j["gait"] = params.gait.empty() ? std::string(DefaultsOf(params.course).gait) : params.gait;
-  if (params.controller == "adaptive") {
-    j["forward_model"] = params.forward_model;
-    j["backbone"] = params.backbone == "auto" ? std::string(DefaultsOf(params.course).backbone)
-                                              : params.backbone;
+  TrialParams listed = p;
+  j["trial_params"] = io::ToJson(Flatten(listed));  // every key of `run --show-config`
+  j["controller"] = p.controller;
+  j["gait"] = trial.gait();
+  if (p.controller == "adaptive") {
+    j["forward_model"] = p.forward_model;
+    j["backbone"] = trial.backbone();
   }
-  j["duration_s"] = params.duration;
-  j["seed"] = params.seed;
-  j["status"] = r.status;
-  j["reason"] = r.reason;
-  j["success"] = r.success;
-  j["traverse_time_s"] = Number(r.traverse_time_s);
-  j["goal_x_m"] = r.goal_x;
-  j["distance_m"] = r.distance_m;
-  j["lateral_drift_m"] = r.lateral_drift_m;
-  j["heading_change_rad"] = r.heading_change_rad;
-  j["fell"] = r.fell;
-  j["fall_time_s"] = Number(r.fall_time_s);
-  j["max_abs_roll_rad"] = r.max_abs_roll_rad;
-  j["max_abs_pitch_rad"] = r.max_abs_pitch_rad;
-  j["mean_speed_m_s"] = r.mean_speed_m_s;
-  j["mean_foot_sink_m"] = r.mean_foot_sink_m;
-  j["max_foot_sink_m"] = r.max_foot_sink_m;
-  j["mean_foot_contact"] = r.mean_foot_contact;
-  j["warnings"] = r.warnings;
-  j["sim_time_s"] = r.sim_time_s;
-  j["ticks"] = r.ticks;
-  j["wall_time_s"] = r.wall_time_s;
-  j["realtime_factor"] = r.realtime_factor;
+  j["duration_s"] = p.duration;
+  j["seed"] = p.seed;
   return j.dump(2) + "\n";
 }
 

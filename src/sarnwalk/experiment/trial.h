@@ -1,40 +1,37 @@
 #pragma once
 // One trial: a course, a controller and a gait, run in simulation for a duration; the metrics of
-// the run (success, traverse time, distance, fall, ...) in a result struct, and optionally the
-// per-tick time series of sensors and motor commands.
+// the run (success, traverse time, distance, fall, ...) in a result (trial_result.h), and
+// optionally the per-tick time series of sensors and motor commands.
 //
-// Definitions (rear-body centre p = SensorFrame::body_position, orientation SensorFrame::body_rpy):
-//   distance_m       p_x(end) - p_x(start): forward progress along the course (+x)
-//   lateral_drift_m  p_y(end) - p_y(start)
-//   heading_change   yaw(end) - yaw(start), wrapped to (-pi, pi]
-//   fell             |roll| > fall_tilt or |pitch| > fall_tilt (tipped over), or p_z dropped more
-//                    than fall_drop below its height at the start (fell off a platform, into a
-//                    gap); the trial ends at the fall
-//   start pose       the course's start, moved back along its heading by a distance drawn
-//                    uniformly from [0, start_shift] and turned by an angle drawn uniformly from
-//                    +-start_yaw_spread (own addition; the original climbing demos start yawed by
-//                    -5 deg): so the seeds of a fixed course are different trials (the CPG phase
-//                    at the first contact with the obstacle, the angle of approach), not one run
-//                    repeated. Drawn from the seed on a stream of its own (not the terrain's).
-//   success          the goal is reached before the duration ends, without a fall: p_x >= goal_x
-//                    (the course's goal line), or, on a course with an exit square
-//                    (CourseWorld::exit_half_size > 0, rough), p leaves that square on any side;
-//                    p_z >= CourseWorld::goal_min_z (on top of an obstacle or the stairs)
-//   traverse_time_s  the time of the first tick at the goal (NaN if never)
-//   mean_speed_m_s   distance_m / sim_time_s
-//   foot sink        penetration depth of the foot-terrain contacts at the end of each tick: the
-//                    mean over all ticks and contacts, and the maximum
+// A trial is resolved once (ResolveTrial): its course with the course parameters, the gait and the
+// backbone mode (the course's defaults, sim/course.h CourseDefaults, unless the parameters name
+// them) and the controller's configuration, all checked. Validation, RunTrial, SummaryJson, the
+// sweep and the CLI work on that one resolved trial.
+//
+// Each tick: the controller's command, one simulation step, the metrics (trial_metrics.h), then
+// the fall rule and the goal rule (trial_rules.h, where they are defined).
+//
+// The start pose: the course's start, moved back along its heading by a distance drawn uniformly
+// from [0, start_shift] and turned by an angle drawn uniformly from +-start_yaw_spread (own
+// addition; the original climbing demos start yawed by -5 deg): so the seeds of a fixed course are
+// different trials (the CPG phase at the first contact with the obstacle, the angle of approach),
+// not one run repeated. Drawn from the seed on a stream of its own (not the terrain's).
+//
 // A numerical failure (MuJoCo warning, NaN, blow-up; sim/simulation.h) ends the trial with status
-// "unstable" and a reason; it is recorded, never thrown (STYLE.md item 6c). Same parameters and
-// seed give a bit-identical result (all fields but the wall-clock ones).
+// "unstable" and a reason: it is part of the result, never an exception. Same parameters and seed
+// give a bit-identical result (all fields but the wall-clock ones).
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "sarnwalk/control/controller.h"
 #include "sarnwalk/control/reflexes.h"
+#include "sarnwalk/experiment/trial_result.h"
 #include "sarnwalk/forward_model/forward_model.h"
-#include "sarnwalk/io/files.h"
+#include "sarnwalk/sim/course.h"
 #include "sarnwalk/sim/simulation.h"
 
 namespace sarnwalk::experiment {
@@ -43,7 +40,7 @@ struct TrialParams {
   std::string course = "flat";             // course name (sim/course.h)
   std::vector<std::string> course_params;  // "name=value" course parameters
   std::string controller = "open-loop";    // controller name (control/controller.h)
-  std::string gait;                        // gait name (neural/gaits.h); "" = the course's default
+  std::string gait;                        // gait name (neural/gaits.h); "" = the course's
   double duration = 20.0;                  // s of simulated time
   std::uint64_t seed = 1;                  // random terrain (and any other randomness)
   double start_shift = 0.1;                // m, largest seeded move back of the start
@@ -109,57 +106,35 @@ struct TrialParams {
   }
 };
 
-// the paper's choice per course (section 4.2): the gait and the backbone control; and parameter
-// defaults of this project's own per course (`sets`, "section.key=value", applied to the trial's
-// defaults before a config file and --set, which override them; shown by --show-config).
-//   rough: stronger searching. The body often rests on a ridge between plateaus with the legs short
-//   of the ground; measured (sarnwalk run rough --controller adaptive --duration 300, seeds 1-20,
-//   SARN models): 17 of 20 leave the patch with 3 deg/unit and limits 45 / 60 deg, 14 of 20 with
-//   the defaults (1 deg/unit, 30 / 40 deg). On the stairs these gains fail (0 of 4 at 400 s), so
-//   they are the rough course's only.
-struct CourseDefaults {
-  std::string_view course, gait, backbone;
-  std::array<std::string_view, 4> sets{};  // empty entries are unused
-};
-inline constexpr std::array<CourseDefaults, 5> kCourseDefaults = {{
-    {"flat", "tetrapod", "none", {}},
-    {"gap", "caterpillar", "gap", {}},  // caterpillar crosses gaps; backbone tilts over the gap
-    // tetrapod for uneven terrain, no backbone control
-    {"rough", "tetrapod", "none",
-     {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
-      "reflex.search_fti_max=60"}},
-    {"obstacle", "wave", "climb", {}},  // slow wave and reactive backbone control for climbing
-    {"stairs", "wave", "climb", {}},
-}};
-// the defaults of a course (flat's for a course without an entry).
-const CourseDefaults& DefaultsOf(std::string_view course);
-// trial parameters with the course's `sets` applied to the defaults, and `course` set.
+// trial parameters with the course's CourseDefaults::sets applied to the built-in defaults, and
+// `course` set; throws UserError for an unknown course (listing the valid ones).
 TrialParams TrialDefaultsFor(std::string_view course);
 
-struct TrialResult {
-  std::string status = "ok";        // "ok" or "unstable"
-  std::string reason;               // why the trial ended early ("" if it ran to the end)
-  bool success = false;             // crossed the goal line without falling
-  double traverse_time_s = 0.0;     // s, when the goal line was crossed (NaN if never)
-  double distance_m = 0.0;          // m, forward progress
-  double lateral_drift_m = 0.0;     // m
-  double heading_change_rad = 0.0;  // rad
-  bool fell = false;
-  double fall_time_s = 0.0;        // s (NaN if no fall)
-  double max_abs_roll_rad = 0.0;   // rad
-  double max_abs_pitch_rad = 0.0;  // rad
-  double mean_speed_m_s = 0.0;     // m/s
-  double mean_foot_sink_m = 0.0;   // m, mean foot-terrain penetration in contact
-  double max_foot_sink_m = 0.0;    // m, deepest foot-terrain penetration
-  double mean_foot_contact = 0.0;  // [0, 1], mean over feet and ticks of SensorFrame::foot_contact
-  int warnings = 0;                // MuJoCo warnings
-  double goal_x = 0.0;             // m, the course's goal line
-  double sim_time_s = 0.0;         // s simulated
-  long ticks = 0;                  // control ticks
-  double wall_time_s = 0.0;        // s of wall-clock time (not reproducible)
-  double realtime_factor = 0.0;    // sim_time_s / wall_time_s (not reproducible)
-  io::Table series;                // per-tick time series (empty unless record_series)
+// a trial with everything its parameters leave to the course resolved, and checked (ResolveTrial).
+struct ResolvedTrial {
+  TrialParams params;                   // as given ("" gait and "auto" backbone stay so)
+  std::unique_ptr<sim::Course> course;  // params.course with params.course_params applied
+  // what the controller is made with: the resolved gait and backbone mode, the forward models
+  control::ControllerConfig controller;
+
+  const std::string& gait() const { return controller.gait; }
+  const std::string& backbone() const { return controller.reflex.backbone; }
+  // whether the controller takes trained forward models (adaptive, forward_model not "none").
+  bool needs_models() const;
+  // gives the trial its forward models (params.models and the controller's); throws UserError if
+  // they are not of the kind params.forward_model names.
+  void UseModels(std::shared_ptr<const forward_model::LegModels> models);
 };
+
+// resolves and checks a trial: the trial parameters' ranges, the course and its parameters, the
+// controller's name, the gait (with forward models also one they are trained for) and, if
+// params.models is set and needed, their kind. Throws UserError naming the bad value and the valid
+// ones. The forward models may come later (UseModels): callers resolve first to fail before
+// anything is loaded, trained or written. Makes no controller (making one runs its pre-roll):
+// RunTrial makes the trial's one.
+ResolvedTrial ResolveTrial(const TrialParams& params);
+// ResolveTrial with the resolved trial dropped: only the checks.
+void ValidateTrial(const TrialParams& params);
 
 // optional observers of a running trial (called from the trial's thread).
 struct TrialHooks {
@@ -170,13 +145,11 @@ struct TrialHooks {
   std::function<void(const sim::Simulation&)> on_tick;
 };
 
-// checks course, course parameters, controller and gait; throws UserError naming the bad value and
-// the valid ones. RunTrial() calls it; callers may call it first to fail before writing anything,
-// also before the forward models are loaded (`models` empty: checked as far as possible without).
-void ValidateTrial(const TrialParams& params);
-
-// runs one trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError for
-// bad parameters (before simulating); numerical trouble is reported in the result.
+// runs a resolved trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError
+// if it needs forward models and has none; numerical trouble is reported in the result.
+TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,
+                     const TrialHooks& hooks = {});
+// RunTrial(ResolveTrial(params), robot_xml, hooks).
 TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
                      const TrialHooks& hooks = {});
 
@@ -184,10 +157,12 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
 // contact_<leg> x 6, range_FR, range_FL, ir_<leg> x 6, cmd_<motor> x 19.
 std::vector<std::string> SeriesColumns();
 
-// the summary as a JSON object text (no time series), fields named as in TrialResult, NaN as null,
-// with the trial's course parameters (defaults resolved), its every trial parameter
-// ("trial_params", the keys of `run --show-config`) and its provenance (provenance.h).
-std::string SummaryJson(const TrialParams& params, const TrialResult& result);
+// the summary as a JSON object text (no time series), keys in alphabetical order: the result's
+// fields (trial_result.h, NaN as null); the course, its parameters with the defaults resolved
+// ("course_params") and every trial parameter ("trial_params", the keys of `run --show-config`);
+// the controller and the resolved gait, for the adaptive controller also the forward model and
+// the resolved backbone mode; duration_s, seed, and the provenance (provenance.h).
+std::string SummaryJson(const ResolvedTrial& trial, const TrialResult& result);
 
 // the text of the robot model file: `path` if it exists, else `path` relative to the parent of the
 // executable's directory (a build directory inside the source tree). Throws UserError naming both

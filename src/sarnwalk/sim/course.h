@@ -1,7 +1,8 @@
 #pragma once
-// Test courses: a registry of named terrains (STYLE.md item 11). A course has named parameters
-// (units, defaults, ranges; set with `--param name=value`) and builds the MJCF world around the
-// robot (world.h): terrain geoms, start pose and the goal line a run must cross.
+// Test courses: a registry of named terrains (one list, looked up by name). A course has named
+// parameters (units, defaults, ranges; set with `--param name=value`) and builds the MJCF world
+// around the robot (world.h): terrain geoms, start pose and the goal line a run must cross. Its
+// registry entry also holds what a trial on it uses unless told otherwise (CourseDefaults).
 //
 // Conventions shared by all courses: the robot (rear-body centre) starts at x = 0, y = 0, walking
 // toward +x; the base floor is the plane z = 0; every terrain geom takes its contact parameters
@@ -9,7 +10,7 @@
 // terrain draw it from the seed passed to Build(), so a seed gives one terrain on every machine.
 //
 // Adding a course: one new file course_<name>.cc defining Make<Name>Course() (a Params struct with
-// Visit and a Build function, see course_flat.cc), and one line in course_registry.cc.
+// Visit and a Build function, see course_flat.cc), and one entry in course_registry.cc.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -81,16 +82,31 @@ class ParamCourse final : public Course {
   P params_;
 };
 
+// what a trial on a course uses unless its own parameters say otherwise: the gait and the adaptive
+// controller's backbone mode, as the paper chose them per course, and defaults of trial parameters
+// of this project's own, measured per course. Applied in experiment/trial.h only: the sets by
+// TrialDefaultsFor, the gait and the backbone mode by ResolveTrial.
+struct CourseDefaults {
+  std::string_view gait;      // a gait of the gait table (neural/gaits.h)
+  std::string_view backbone;  // backbone mode of the adaptive controller: none, gap or climb
+  // "section.key=value" trial-parameter defaults, applied to the trial's built-in defaults before
+  // a config file and --set (which override them; shown by `run COURSE --show-config`)
+  std::vector<std::string_view> sets;
+};
+
 // one entry of the course list.
 struct CourseEntry {
   std::string_view name;
   std::unique_ptr<Course> (*make)();
+  CourseDefaults defaults;
 };
 
 // every course, in listing order.
 const std::vector<CourseEntry>& CourseRegistry();
 // "flat, gap, rough, obstacle, stairs".
 std::string CourseNames();
+// the entry of a course; throws UserError listing the valid names.
+const CourseEntry& FindCourse(std::string_view name);
 // a course with default parameters; throws UserError listing the valid names.
 std::unique_ptr<Course> MakeCourse(std::string_view name);
 // a course with "name=value" assignments applied and every range checked; throws UserError for an

@@ -1,4 +1,4 @@
-// The course list: one line per course (STYLE.md item 11).
+// The course list: one entry per course, with the defaults a trial on it takes.
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/sim/course.h"
 
@@ -10,10 +10,27 @@ std::unique_ptr<Course> MakeRoughCourse();     // course_rough.cc
 std::unique_ptr<Course> MakeObstacleCourse();  // course_obstacle.cc
 std::unique_ptr<Course> MakeStairsCourse();    // course_stairs.cc
 
+// Gait and backbone mode: the paper's choice per course (section 4.2).
 const std::vector<CourseEntry>& CourseRegistry() {
   static const std::vector<CourseEntry> kCourses = {
-      {"flat", &MakeFlatCourse},         {"gap", &MakeGapCourse},       {"rough", &MakeRoughCourse},
-      {"obstacle", &MakeObstacleCourse}, {"stairs", &MakeStairsCourse},
+      {"flat", &MakeFlatCourse, {.gait = "tetrapod", .backbone = "none"}},
+      // caterpillar crosses gaps; the backbone tilts over the gap
+      {"gap", &MakeGapCourse, {.gait = "caterpillar", .backbone = "gap"}},
+      // tetrapod for uneven terrain, no backbone control; and stronger searching: the body often
+      // rests on a ridge between plateaus with the legs short of the ground. Measured (`sarnwalk
+      // run rough --controller adaptive --duration 300`, seeds 1-20, SARN models): 17 of 20
+      // leave the patch with 3 deg/unit and limits 45 / 60 deg, 14 of 20 with the built-in
+      // defaults (1 deg/unit, 30 / 40 deg). On the stairs these gains fail (0 of 4 at 400 s), so
+      // they are the rough course's only.
+      {"rough",
+       &MakeRoughCourse,
+       {.gait = "tetrapod",
+        .backbone = "none",
+        .sets = {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
+                 "reflex.search_fti_max=60"}}},
+      // slow wave gait and reactive backbone control for climbing
+      {"obstacle", &MakeObstacleCourse, {.gait = "wave", .backbone = "climb"}},
+      {"stairs", &MakeStairsCourse, {.gait = "wave", .backbone = "climb"}},
   };
   return kCourses;
 }
@@ -24,12 +41,14 @@ std::string CourseNames() {
   return s;
 }
 
-std::unique_ptr<Course> MakeCourse(std::string_view name) {
+const CourseEntry& FindCourse(std::string_view name) {
   for (const auto& c : CourseRegistry()) {
-    if (c.name == name) return c.make();
+    if (c.name == name) return c;
   }
   throw UserError("unknown course '" + std::string(name) + "'; valid: " + CourseNames());
 }
+
+std::unique_ptr<Course> MakeCourse(std::string_view name) { return FindCourse(name).make(); }
 
 std::unique_ptr<Course> MakeCourse(std::string_view name, const std::vector<std::string>& params) {
   auto course = MakeCourse(name);

@@ -55,7 +55,7 @@ function(sarnwalk_module name)
   endif()
 endfunction()
 
-sarnwalk_module(common)
+sarnwalk_module(common DEPS nlohmann_json::nlohmann_json)
 # the commit being built, written at every build (cmake/commit.cmake), compiled into common
 set(_commit_cc ${CMAKE_BINARY_DIR}/generated/sarnwalk/commit.cc)
 add_custom_target(sarnwalk_commit

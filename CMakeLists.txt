@@ -105,7 +105,8 @@ foreach(mod common neural reservoir forward_model control sim io experiment cli)
     target_compile_options(${mod}_tests PRIVATE ${SARNWALK_WARNINGS})
     target_include_directories(${mod}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
     target_compile_definitions(${mod}_tests PRIVATE SARNWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                               SARNWALK_BINARY="${CMAKE_BINARY_DIR}/sarnwalk")
+                               SARNWALK_BINARY="${CMAKE_BINARY_DIR}/sarnwalk"
+                               SARNWALK_PYTHON="${SARNWALK_VENV}/bin/python")
     target_link_libraries(${mod}_tests PRIVATE ${_deps_${mod}} GTest::gtest_main GTest::gmock)
     if(mod STREQUAL "cli")
       add_dependencies(${mod}_tests sarnwalk)  # the CLI tests run the real executable

@@ -1,8 +1,9 @@
 #pragma once
 // Shared pieces of the libFuzzer targets (fuzz/*_fuzz.cc, README "Fuzzing"). Each target feeds its
-// input to one parser of user input; a UserError is the parser's answer to bad input (STYLE.md item
-// 6a) and is expected. Anything else is a bug: another exception is reported here and aborts, and a
-// crash, a hang or a sanitizer report (address, undefined) is caught by libFuzzer itself.
+// input to one parser of user input; a UserError is the parser's answer to bad input (a message,
+// exit code 2) and is expected. Anything else is a bug: another exception is reported here and
+// aborts, and a crash, a hang or a sanitizer report (address, undefined) is caught by libFuzzer
+// itself.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>

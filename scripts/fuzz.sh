@@ -4,7 +4,8 @@
 # fuzz/corpus/<name>/ (the repository's corpus is never written). Non-zero if any target finds a
 # crash, a hang (one input over 10 s), an out-of-memory or a leak; the input that did it is kept in
 # build-fuzz/artifacts/<name>/ and the log's tail is printed.
-#   usage: scripts/fuzz.sh SECONDS [NAME ...]      (NAME: config, param, model_file, record)
+#   usage: scripts/fuzz.sh SECONDS [NAME ...]   (NAME: config, param, model_file, legacy_model_file,
+#          record)
 # Environment: JOBS (build jobs, default 2), BUILD_FUZZ (build folder, default build-fuzz),
 # FUZZ_SEED (libFuzzer's -seed; default 0, a new random seed each run; CI uses 1).
 set -euo pipefail

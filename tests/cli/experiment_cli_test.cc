@@ -64,17 +64,17 @@ TEST(ExperimentCli, ModelFilesReplaceTheCachedDefaults) {
                    ("sarnwalk_experiment_model_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   auto r = RunCli("experiment elastic-terrain --trials 1 --duration 0.2 --no-plot --out " +
-                  dir.string() + " --model " + corpus + "sarn_units3.txt --model " + corpus +
-                  "adaptive_neuron.txt");
+                  dir.string() + " --model " + corpus + "sarn_units3.json --model " + corpus +
+                  "adaptive_neuron.json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("using sarn forward models " + corpus + "sarn_units3.txt"),
+  EXPECT_NE(r.err.find("using sarn forward models " + corpus + "sarn_units3.json"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("cached"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("training"), std::string::npos) << r.err;
-  r = RunCli("experiment behaviours --model " + corpus + "truncated.txt --out " + dir.string());
+  r = RunCli("experiment behaviours --model " + corpus + "truncated.json --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("truncated.txt: checksum mismatch"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("truncated.json: not a JSON document"), std::string::npos) << r.err;
   std::filesystem::remove_all(dir);
 }
 
@@ -168,14 +168,24 @@ TEST(TrainCli, BadInputNamesTheRangeAndWritesNothing) {
 }
 
 TEST(RunCli, AdaptiveControllerRejectsACorruptModelFile) {
-  const auto path = std::filesystem::temp_directory_path() / "sarnwalk_corrupt.models";
+  const auto path = std::filesystem::temp_directory_path() / "sarnwalk_corrupt.json";
   {
     std::ofstream out(path);
-    out << "sarnwalk-forward-models 1\nkind sarn\nleg R0 3\nabc\nchecksum 0000000000000000\n";
+    out << "{\"checksum\": \"fnv1a64:0000000000000000\", \"format\": \"sarnwalk-forward-models\", "
+           "\"kind\": \"sarn\", \"legs\": {}, \"version\": 2}\n";
   }
   auto r = RunCli("run gap --controller adaptive --model " + path.string() + " --duration 1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("checksum mismatch: the file is corrupt"), std::string::npos) << r.err;
+  {
+    std::ofstream out(path);
+    out << "sarnwalk-forward-models 1\nkind sarn\nleg R0 3\nabc\nchecksum 0000000000000000\n";
+  }
+  r = RunCli("run gap --controller adaptive --model " + path.string() + " --duration 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("convert them with: sarnwalk convert-model " + path.string() + " NEW.json"),
+            std::string::npos)
+      << r.err;
   r = RunCli("run gap --controller adaptive --model /nonexistent/m.txt --duration 1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("cannot read file '/nonexistent/m.txt'"), std::string::npos) << r.err;

@@ -2,11 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "support/robot.h"
-
 #include "sarnwalk/experiment/robustness.h"
 #include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/forward_model/model_file.h"
+#include "support/robot.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -64,7 +63,8 @@ TEST_F(Training, EveryLegPredictsEveryGait) {
       double mean = 0, var = 0;
       const int from = 15000 + g * 2500 + 2000, to = from + 500;
       for (int t = from; t < to; ++t) mean += walk_->fc[t][l] / 500;
-      for (int t = from; t < to; ++t) var += (walk_->fc[t][l] - mean) * (walk_->fc[t][l] - mean) / 500;
+      for (int t = from; t < to; ++t)
+        var += (walk_->fc[t][l] - mean) * (walk_->fc[t][l] - mean) / 500;
       EXPECT_LT(result_->mse[l][g], 0.5 * var) << kLegNames[l] << " " << kTrainingGaits[g];
     }
   }
@@ -119,18 +119,20 @@ TEST(TrainingShort, SameSeedSameModelsBitForBit) {
   p.gait_block = 400;
   p.cycles = 1;
   p.eval_ticks = 100;
-  p.sarn.pretrain.epochs = 2;
-  p.sarn.pretrain.window = 300;
+  p.models.sarn.pretrain.epochs = 2;
+  p.models.sarn.pretrain.window = 300;
   const auto a = TrainForwardModels(p, robot);
   const auto b = TrainForwardModels(p, robot);
   ASSERT_EQ(a.status, "ok") << a.reason;
-  EXPECT_EQ(forward_model::SerializeLegModels(a.models), forward_model::SerializeLegModels(b.models));
+  EXPECT_EQ(forward_model::SerializeLegModels(a.models),
+            forward_model::SerializeLegModels(b.models));
   EXPECT_EQ(a.series.ToCsv(), b.series.ToCsv());
   // the reservoir seed of the field list is the one the legs draw from (leg i: seed + i)
-  p.sarn.sarn.reservoir.seed = 7;
+  p.models.sarn.sarn.reservoir.seed = 7;
   const auto c = TrainForwardModels(p, robot);
   ASSERT_EQ(c.status, "ok") << c.reason;
-  EXPECT_NE(forward_model::SerializeLegModels(c.models), forward_model::SerializeLegModels(a.models));
+  EXPECT_NE(forward_model::SerializeLegModels(c.models),
+            forward_model::SerializeLegModels(a.models));
 }
 
 }  // namespace

@@ -1,14 +1,13 @@
 #include "sarnwalk/reservoir/serialize.h"
 
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <string>
-
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "sarnwalk/common/error.h"
-#include "sarnwalk/io/files.h"
+#include "sarnwalk/common/json_text.h"
+#include "support/user_error.h"
 
 namespace sarnwalk::reservoir {
 namespace {
@@ -27,36 +26,15 @@ Sarn TrainedSarn() {
   return sarn;
 }
 
-void ExpectContains(const std::string& text, const std::string& fragment) {
-  try {
-    DeserializeSarn(text, "m.sarn");
-    FAIL() << "no error, expected: " << fragment;
-  } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+std::string ErrorOf(const nlohmann::json& j) {
+  return testing::ErrorOf([&] { SarnFromJson(j, "m.json: sarn"); });
 }
 
-// recomputes the checksum line after an edit of the body.
-std::string Reseal(std::string text) {
-  const size_t pos = text.rfind("checksum ");
-  text.resize(pos);
-  // FNV-1a 64, as serialize.cc
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return text + "checksum " + buf + "\n";
-}
-
-TEST(SerializeTest, ExactRoundTrip) {
+TEST(SerializeTest, ExactRoundTripThroughText) {
   Sarn a = TrainedSarn();
-  const std::string text = SerializeSarn(a);
-  EXPECT_EQ(text.rfind("sarnwalk-sarn 1\n", 0), 0u);
-  Sarn b = DeserializeSarn(text);
-  EXPECT_EQ(SerializeSarn(b), text);
+  const std::string text = PrettyJson(SarnToJson(a));
+  Sarn b = SarnFromJson(nlohmann::json::parse(text), "m.json");
+  EXPECT_EQ(PrettyJson(SarnToJson(b)), text);
   EXPECT_EQ(a.reservoir.w_rec(), b.reservoir.w_rec());
   EXPECT_EQ(a.reservoir.w_in(), b.reservoir.w_in());
   EXPECT_EQ(a.reservoir.a(), b.reservoir.a());
@@ -65,7 +43,9 @@ TEST(SerializeTest, ExactRoundTrip) {
   EXPECT_EQ(a.reservoir.x(), b.reservoir.x());
   EXPECT_EQ(a.readout.weights(), b.readout.weights());
   EXPECT_EQ(a.readout.p_matrix(), b.readout.p_matrix());
+  EXPECT_EQ(a.readout.updates(), b.readout.updates());
   EXPECT_EQ(a.params.reservoir.seed, b.params.reservoir.seed);
+  EXPECT_EQ(a.params.rls.forgetting, b.params.rls.forgetting);
   // continuing both gives bitwise equal results (a chunked run through a file)
   Eigen::Vector3d d(0.3, -0.1, 0.7);
   for (int t = 0; t < 50; ++t) {
@@ -74,48 +54,58 @@ TEST(SerializeTest, ExactRoundTrip) {
   EXPECT_EQ(a.Predict(0.2), b.Predict(0.2));
 }
 
-TEST(SerializeTest, RoundTripThroughFile) {
-  Sarn a = TrainedSarn();
-  const auto path = std::filesystem::temp_directory_path() / "sarnwalk_serialize_test.sarn";
-  io::WriteFileAtomic(path, SerializeSarn(a));
-  Sarn b = DeserializeSarn(io::ReadFile(path), path.string());
-  EXPECT_EQ(a.readout.weights(), b.readout.weights());
-  std::filesystem::remove(path);
+TEST(SerializeTest, LayoutNamesEveryPart) {
+  const nlohmann::json j = SarnToJson(TrainedSarn());
+  EXPECT_EQ(j["params"]["reservoir"]["units"], 30);
+  EXPECT_EQ(j["params"]["outputs"], 3);
+  EXPECT_EQ(j["reservoir"]["w_rec"].size(), 30u);
+  EXPECT_EQ(j["reservoir"]["w_rec"][0].size(), 30u);
+  EXPECT_EQ(j["reservoir"]["w_in"][0].size(), 1u);
+  EXPECT_EQ(j["reservoir"]["tau"].size(), 30u);
+  EXPECT_EQ(j["rls"]["w_out"][0].size(), 3u);
+  EXPECT_EQ(j["rls"]["updates"], 300);
 }
 
-TEST(SerializeTest, CorruptOrMismatchedFilesAreUserErrors) {
-  const std::string text = SerializeSarn(TrainedSarn());
-  ExpectContains("", "no final checksum");
-  ExpectContains(text.substr(0, text.size() / 2), "no final checksum");
-  std::string flipped = text;
-  flipped[text.find("matrix reservoir.w_rec") + 40] ^= 1;
-  ExpectContains(flipped, "checksum mismatch");
-  ExpectContains(Reseal("hello 1\n" + text.substr(text.find('\n') + 1)), "not a sarnwalk model");
-  ExpectContains(Reseal("sarnwalk-sarn 2\n" + text.substr(text.find('\n') + 1)),
-                 "format version 2 is not supported");
-  std::string units = text;
-  units.replace(units.find("param reservoir.units 30"), 24, "param reservoir.units 31");
-  ExpectContains(Reseal(units), "must be 31 x 1");
-  std::string zero = text;
-  zero.replace(zero.find("param reservoir.units 30"), 24, "param reservoir.units 0");
-  ExpectContains(Reseal(zero), "units must be in [1, 100000], got 0");
-  std::string unknown = text;
-  unknown.insert(unknown.find("param outputs"), "param reservoir.colour 1\n");
-  ExpectContains(Reseal(unknown), "unknown param reservoir.colour");
-  std::string missing = text;
-  const size_t at = missing.find("param rls.delta");
-  missing.erase(at, missing.find('\n', at) - at + 1);
-  ExpectContains(Reseal(missing), "missing param rls.delta");
-  std::string bad_number = text;
-  const size_t row = bad_number.find('\n', bad_number.find("vector reservoir.a ")) + 1;
-  bad_number.insert(row, "zz");
-  ExpectContains(Reseal(bad_number), "expected a hexadecimal floating-point number");
-  // a matrix larger than the file could hold is refused before its memory is taken (1000000 x
-  // 1000000 used to ask for 8 TB once the checksum was valid)
-  std::string huge = text;
-  const size_t header = huge.find("matrix reservoir.w_in ");
-  huge.replace(header, huge.find('\n', header) - header, "matrix reservoir.w_in 1000000 1000000");
-  ExpectContains(Reseal(huge), "1000000 x 1000000 values declared, more than the rest of the file");
+TEST(SerializeTest, MalformedOrMismatchedEntriesAreUserErrors) {
+  const nlohmann::json good = SarnToJson(TrainedSarn());
+  auto edited = [&](auto&& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    return ErrorOf(j);
+  };
+  EXPECT_EQ(ErrorOf(nlohmann::json::array()),
+            "m.json: sarn: expected an object, got an array of 0");
+  EXPECT_EQ(edited([](auto& j) { j.erase("rls"); }), "m.json: sarn: 'rls' missing");
+  EXPECT_EQ(edited([](auto& j) { j["colour"] = 1; }),
+            "m.json: sarn: unknown key 'colour' (valid: params, reservoir, rls)");
+  EXPECT_EQ(edited([](auto& j) { j["params"]["reservoir"]["units"] = 31; }),
+            "m.json: sarn.reservoir.w_in: expected 31 rows of 1 numbers, got an array of 30");
+  EXPECT_EQ(edited([](auto& j) { j["params"]["reservoir"]["units"] = 0; }),
+            "m.json: sarn.params: reservoir.units must be in [1, 100000], got 0");
+  EXPECT_EQ(edited([](auto& j) { j["params"]["reservoir"]["colour"] = 1; }),
+            "m.json: sarn.params: unknown parameter reservoir.colour");
+  EXPECT_EQ(edited([](auto& j) { j["params"]["rls"].erase("delta"); }),
+            "m.json: sarn.params: parameter rls.delta missing");
+  EXPECT_EQ(edited([](auto& j) { j["reservoir"]["a"][3] = "zz"; }),
+            "m.json: sarn.reservoir.a[3]: expected a number, got \"zz\"");
+  EXPECT_EQ(edited([](auto& j) { j["reservoir"]["w_rec"][2][5] = nullptr; }),
+            "m.json: sarn.reservoir.w_rec[2][5]: expected a number, got null");
+  EXPECT_EQ(edited([](auto& j) { j["reservoir"]["w_rec"][4].erase(0); }),
+            "m.json: sarn.reservoir.w_rec: expected 30 rows of 30 numbers, got an array of 29 in "
+            "row 4");
+  EXPECT_EQ(edited([](auto& j) { j["rls"]["updates"] = -1; }),
+            "m.json: sarn.rls.updates: expected an integer in [0, 4611686018427387904], got -1");
+  EXPECT_EQ(edited([](auto& j) { j["reservoir"]["a"][0] = -1.0; }),
+            "m.json: sarn: reservoir gains a must be > 0");
+  EXPECT_EQ(edited([](auto& j) { j["reservoir"]["tau"][0] = 1000.0; }),
+            "m.json: sarn: reservoir tau must lie in [tau_min, tau_max] = [1, 50]");
+  // a reservoir larger than the data is refused before its memory is taken (100000 x 100000
+  // doubles would be 80 GB)
+  EXPECT_EQ(edited([](auto& j) { j["params"]["reservoir"]["units"] = 100000; }),
+            "m.json: sarn.reservoir.w_in: expected 100000 rows of 1 numbers, got an array of 30");
+  EXPECT_EQ(
+      edited([](auto& j) { j["params"]["outputs"] = 100000; }),
+      "m.json: sarn.rls.w_out: expected 30 rows of 100000 numbers, got an array of 3 in row 0");
 }
 
 TEST(SerializeTest, SarnBundlesReservoirAndReadout) {

@@ -66,5 +66,6 @@ void AddRunCommand(CLI::App& app, Context& ctx);
 void AddReservoirBenchCommand(CLI::App& app, Context& ctx);
 void AddTrainCommand(CLI::App& app, Context& ctx);
 void AddExperimentCommand(CLI::App& app, Context& ctx);
+void AddConvertModelCommand(CLI::App& app, Context& ctx);
 
 }  // namespace sarnwalk::cli

@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   cli::AddReservoirBenchCommand(app, ctx);
   cli::AddTrainCommand(app, ctx);
   cli::AddExperimentCommand(app, ctx);
+  cli::AddConvertModelCommand(app, ctx);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -9,19 +9,22 @@
 
 #include "sarnwalk/cli/commands.h"
 #include "sarnwalk/common/error.h"
-#include "sarnwalk/experiment/trial.h"
-#include "sarnwalk/experiment/training.h"
 #include "sarnwalk/experiment/provenance.h"
+#include "sarnwalk/experiment/training.h"
+#include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/forward_model/model_file.h"
+#include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 
 namespace sarnwalk::cli {
 namespace {
 
+constexpr std::string_view kModelFileName = "forward_models.json";  // forward_model/model_file.h
+
 struct TrainArgs {
   std::string out = "runs/train";
-  std::string forward_model = "sarn";
+  std::string forward_model{forward_model::kDefaultForwardModel};
   std::string robot = "models/amos2.xml";
   ConfigArgs config;
 };
@@ -66,8 +69,8 @@ void Train(const TrainArgs& args, Context& ctx) {
   const std::filesystem::path dir(args.out);
   std::string wrote;
   if (r.status == "ok") {
-    io::WriteFileAtomic(dir / "forward_models.txt", SerializeLegModels(r.models));
-    wrote = (dir / "forward_models.txt").string() + ", ";
+    io::WriteFileAtomic(dir / kModelFileName, forward_model::SerializeLegModels(r.models));
+    wrote = (dir / kModelFileName).string() + ", ";
   }
   io::WriteFileAtomic(dir / "training.csv", r.series.ToCsv());
   io::WriteFileAtomic(dir / "summary.json", j.dump(2) + "\n");
@@ -84,11 +87,12 @@ void AddTrainCommand(CLI::App& app, Context& ctx) {
   CLI::App* sub = app.add_subcommand(
       "train",
       "train the six forward models on flat ground (wave, tetrapod, caterpillar, 2500 ticks each, "
-      "3 cycles); writes forward_models.txt, training.csv and summary.json");
+      "3 cycles); writes " +
+          std::string(kModelFileName) + ", training.csv and summary.json");
   sub->add_option("--out", args->out, "output folder")->capture_default_str();
   Shorthand(args->config,
             sub->add_option("--forward-model", args->forward_model, "forward model to train")
-                ->check(CLI::IsMember({"sarn", "adaptive-neuron"}))
+                ->check(CLI::IsMember(forward_model::ForwardModelNameList()))
                 ->capture_default_str(),
             "forward_model");
   sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();

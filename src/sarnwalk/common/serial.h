@@ -1,8 +1,8 @@
 #pragma once
-// Small pieces shared by the project's versioned text formats (saved reservoirs, saved forward
-// models): an FNV-1a 64-bit checksum and exact hexadecimal floating-point text (std::to_chars hex),
-// so a saved double reads back to the same bits.
-#include <charconv>
+// Small pieces shared by the project's hashes and saved files (the model cache key, sweep records,
+// forward-model files): the FNV-1a 64-bit hash and its hexadecimal text.
+//
+//   h = 0xcbf29ce484222325; for each byte c: h = (h XOR c) * 0x100000001b3 (mod 2^64)
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -25,19 +25,6 @@ inline std::string HexU64(std::uint64_t v) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
-}
-
-// appends v as a hexadecimal float ("0x1.8p+1" style, without the 0x).
-inline void AppendHexDouble(std::string& out, double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::hex);
-  out.append(buf, res.ptr);
-}
-
-// parses a whole token written by AppendHexDouble; false if it is not one.
-inline bool ParseHexDouble(std::string_view t, double& v) {
-  auto res = std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::hex);
-  return res.ec == std::errc() && res.ptr == t.data() + t.size();
 }
 
 }  // namespace sarnwalk

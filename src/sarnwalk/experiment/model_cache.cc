@@ -4,10 +4,11 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/serial.h"
-#include "sarnwalk/io/config.h"
-#include "sarnwalk/version.h"
 #include "sarnwalk/forward_model/model_file.h"
+#include "sarnwalk/forward_model/registry.h"
+#include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
+#include "sarnwalk/version.h"
 
 namespace sarnwalk::experiment {
 
@@ -31,8 +32,10 @@ TrainingParams DefaultTrainingParams(const std::string& kind) {
 
 std::filesystem::path DefaultModelPath(const std::string& kind, const std::string& robot_xml) {
   TrainingParams p = DefaultTrainingParams(kind);
-  const std::string key_text = io::ToToml(Flatten(p)) + "\n" + robot_xml + "\n" + kVersion;
-  return CacheFolder() / ("forward_models_" + kind + "_" + HexU64(Fnv1a64(key_text)) + ".txt");
+  const std::string key_text = io::ToToml(Flatten(p)) + "\n" + robot_xml + "\n" + kVersion +
+                               "\nmodel file version " +
+                               std::to_string(forward_model::kModelFileVersion);
+  return CacheFolder() / ("forward_models_" + kind + "_" + HexU64(Fnv1a64(key_text)) + ".json");
 }
 
 std::shared_ptr<const forward_model::LegModels> LoadOrTrainModels(
@@ -41,6 +44,7 @@ std::shared_ptr<const forward_model::LegModels> LoadOrTrainModels(
   auto tell = [&](const std::string& s) {
     if (say) say(s);
   };
+  forward_model::FindForwardModel(kind);  // an unknown kind lists the valid ones
   std::filesystem::path file = path;
   if (file.empty()) {
     file = DefaultModelPath(kind, robot_xml);

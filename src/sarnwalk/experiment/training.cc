@@ -16,14 +16,6 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-std::unique_ptr<forward_model::ForwardModel> MakeModel(const TrainingParams& p, int leg) {
-  if (p.forward_model == "sarn") {
-    return std::make_unique<forward_model::SarnForwardModel>(p.sarn,
-                                                             p.sarn.sarn.reservoir.seed + leg);
-  }
-  return std::make_unique<forward_model::AdaptiveNeuronModel>(p.adaptive_neuron);
-}
-
 }  // namespace
 
 void ValidateTraining(const TrainingParams& params) {
@@ -107,7 +99,8 @@ TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& wal
     throw UserError("the recorded walk has " + std::to_string(total) +
                     " ticks, the protocol needs " + std::to_string(needed));
   }
-  for (int l = 0; l < kNumLegs; ++l) result.models[l] = MakeModel(p, l);
+  const auto& kind = forward_model::FindForwardModel(p.forward_model);
+  for (int l = 0; l < kNumLegs; ++l) result.models[l] = kind.make(p.models, l);
   const auto t0 = std::chrono::steady_clock::now();
   for (int l = 0; l < kNumLegs; ++l) {
     Eigen::VectorXd series(total);

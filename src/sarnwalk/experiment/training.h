@@ -24,8 +24,7 @@
 #include <vector>
 
 #include "sarnwalk/control/adaptive_controller.h"
-#include "sarnwalk/forward_model/adaptive_neuron.h"
-#include "sarnwalk/forward_model/sarn_forward_model.h"
+#include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/sim/simulation.h"
 
@@ -36,18 +35,19 @@ namespace sarnwalk::experiment {
 inline constexpr long long kMaxTrainingTicks = 1'000'000;
 
 struct TrainingParams {
-  std::string forward_model = "sarn";  // sarn or adaptive-neuron
-  int gait_block = 2500;               // ticks per gait (paper: 2500)
-  int cycles = 3;                      // wave-tetrapod-caterpillar cycles (paper: 3)
-  int eval_ticks = 500;                // ticks at the end of each block for the MSE
-  forward_model::SarnModelParams sarn;  // leg i draws its reservoir with sarn.sarn.reservoir.seed + i
-  forward_model::AdaptiveNeuronParams adaptive_neuron;
+  // the kind to train, a name of forward_model/registry.h
+  std::string forward_model{forward_model::kDefaultForwardModel};
+  int gait_block = 2500;  // ticks per gait (paper: 2500)
+  int cycles = 3;         // wave-tetrapod-caterpillar cycles (paper: 3)
+  int eval_ticks = 500;   // ticks at the end of each block for the MSE
+  // the parameters of each kind: sections "sarn" and "adaptive_neuron"
+  forward_model::ForwardModelParams models;
   sim::SimParams sim;
 
   template <class V>
   void Visit(V& v) {
     v("forward_model", forward_model,
-      {.doc = "forward model to train", .choices = {"sarn", "adaptive-neuron"}});
+      {.doc = "forward model to train", .choices = forward_model::kForwardModelChoices});
     v("gait_block", gait_block,
       {.unit = "ticks", .lo = 100, .hi = 1000000, .doc = "ticks per gait"});
     v("cycles", cycles, {.lo = 1, .hi = 100, .doc = "wave-tetrapod-caterpillar cycles"});
@@ -56,8 +56,7 @@ struct TrainingParams {
        .lo = 10,
        .hi = 1000000,
        .doc = "ticks at the end of each block for the MSE"});
-    v.Section("sarn", sarn);
-    v.Section("adaptive_neuron", adaptive_neuron);
+    models.Visit(v);
     v.Section("sim", sim);
   }
 };
@@ -91,7 +90,7 @@ struct WalkRecord {
   std::vector<std::array<double, kNumLegs>> ctr, fc;  // per tick
   std::vector<int> slot;                              // gait slot per tick
   std::string status = "ok", reason;
-  double wall_s = 0;                                  // s, simulating it
+  double wall_s = 0;  // s, simulating it
 };
 WalkRecord RecordTrainingWalk(const TrainingParams& params, const std::string& robot_xml,
                               const TrainingProgress& progress = {});

@@ -2,15 +2,19 @@
 
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
 
+#include "sarnwalk/common/error.h"
+#include "sarnwalk/common/json_read.h"
 #include "sarnwalk/common/params.h"
 
 namespace sarnwalk::forward_model {
 
 AdaptiveNeuronModel::AdaptiveNeuronModel(const AdaptiveNeuronParams& params) : params_(params) {
   Validate(params_);
-  for (auto& w : slots_) w = Weights{params_.initial_weight, params_.initial_weight,
-                                     params_.initial_weight};
+  for (auto& w : slots_)
+    w = Weights{params_.initial_weight, params_.initial_weight, params_.initial_weight};
 }
 
 void AdaptiveNeuronModel::SelectGait(int slot) {
@@ -57,6 +61,48 @@ double AdaptiveNeuronModel::Train(double efference, double actual_contact) {
 double AdaptiveNeuronModel::WeightNorm(int slot) const {
   const Weights& w = slots_[slot];
   return std::sqrt(w.w_in * w.w_in + w.w_rec * w.w_rec + w.b * w.b);
+}
+
+nlohmann::json AdaptiveNeuronModel::ToJson() const {
+  AdaptiveNeuronParams params = params_;
+  nlohmann::json slots = nlohmann::json::array();
+  for (const Weights& w : slots_) {
+    slots.push_back({{"w_in", w.w_in},
+                     {"w_rec", w.w_rec},
+                     {"b", w.b},
+                     {"converged", w.converged},
+                     {"calm_ticks", w.calm_ticks},
+                     {"e_bar", w.e_bar}});
+  }
+  return {{"params", FieldsToJson(Flatten(params))}, {"slots", std::move(slots)}};
+}
+
+std::unique_ptr<ForwardModel> AdaptiveNeuronModel::FromJson(const nlohmann::json& j,
+                                                            const std::string& where) {
+  ExpectKeys(j, {"params", "slots"}, where);
+  AdaptiveNeuronParams params;
+  FieldsFromJson(j["params"], Flatten(params), where + ".params");
+  auto model = std::make_unique<AdaptiveNeuronModel>(params);
+  const nlohmann::json& slots = j["slots"];
+  if (!slots.is_array() || slots.size() != kNumGaitSlots) {
+    throw UserError(where + ".slots: expected " + std::to_string(kNumGaitSlots) +
+                    " gait slots, got " + DescribeJson(slots));
+  }
+  for (int g = 0; g < kNumGaitSlots; ++g) {
+    const nlohmann::json& s = slots[g];
+    const std::string at = where + ".slots[" + std::to_string(g) + "]";
+    ExpectKeys(s, {"w_in", "w_rec", "b", "converged", "calm_ticks", "e_bar"}, at);
+    Weights w;
+    w.w_in = JsonNumber(s["w_in"], at + ".w_in");
+    w.w_rec = JsonNumber(s["w_rec"], at + ".w_rec");
+    w.b = JsonNumber(s["b"], at + ".b");
+    w.converged = JsonBool(s["converged"], at + ".converged");
+    w.calm_ticks = static_cast<int>(
+        JsonInteger(s["calm_ticks"], 0, std::numeric_limits<int>::max(), at + ".calm_ticks"));
+    w.e_bar = JsonNumber(s["e_bar"], at + ".e_bar");
+    model->SetWeights(g, w);
+  }
+  return model;
 }
 
 }  // namespace sarnwalk::forward_model

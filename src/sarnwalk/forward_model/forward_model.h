@@ -12,15 +12,16 @@
 //     ("at the end of each gait, all weights are stored", paper section 4.1);
 //   - nothing allocates in Predict() or Train().
 //
-// Models are made by name from one registry (STYLE.md item 11): "sarn" (the reservoir forward
-// model, sarn_forward_model.h) and "adaptive-neuron" (the baseline, adaptive_neuron.h).
+// Models are made, and read from files, by name from one list (registry.h): the reservoir forward
+// model (sarn_forward_model.h) and the baseline (adaptive_neuron.h). Each saves what it learned as
+// JSON (ToJson; the file around it is model_file.h).
+#include <Eigen/Dense>
 #include <array>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "sarnwalk/common/amos2.h"
 
@@ -53,6 +54,9 @@ class ForwardModel {
   virtual double WeightNorm(int slot) const = 0;
   // a numerical failure (diverged learning); "" when fine.
   virtual std::string failure() const = 0;
+  // what the model has learned (and the parameters it predicts with), exactly, as JSON; its
+  // registry entry (registry.h) reads it back.
+  virtual nlohmann::json ToJson() const = 0;
 };
 
 // the forward models of the six legs, in the order R0, R1, R2, L0, L1, L2.

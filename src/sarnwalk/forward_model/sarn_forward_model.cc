@@ -3,8 +3,11 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/json_read.h"
+#include "sarnwalk/reservoir/serialize.h"
 
 namespace sarnwalk::forward_model {
 namespace {
@@ -14,15 +17,20 @@ reservoir::SarnParams Seeded(reservoir::SarnParams p, std::uint64_t seed) {
   return p;
 }
 
+// one input (the efference copy) and one output per gait slot.
+void CheckSarnShape(const reservoir::SarnParams& p) {
+  if (p.outputs != kNumGaitSlots || p.reservoir.inputs != 1) {
+    throw UserError("the SARN forward model needs 1 input and " + std::to_string(kNumGaitSlots) +
+                    " outputs, got " + std::to_string(p.reservoir.inputs) + " and " +
+                    std::to_string(p.outputs));
+  }
+}
+
 }  // namespace
 
 SarnForwardModel::SarnForwardModel(const SarnModelParams& params, std::uint64_t seed)
     : params_(params), sarn_(Seeded(params.sarn, seed)) {
-  if (params_.sarn.outputs != kNumGaitSlots || params_.sarn.reservoir.inputs != 1) {
-    throw UserError("the SARN forward model needs 1 input and " + std::to_string(kNumGaitSlots) +
-                    " outputs, got " + std::to_string(params_.sarn.reservoir.inputs) + " and " +
-                    std::to_string(params_.sarn.outputs));
-  }
+  CheckSarnShape(params_.sarn);
   stored_ = Eigen::MatrixXd::Constant(sarn_.reservoir.units(), kNumGaitSlots,
                                       std::numeric_limits<double>::quiet_NaN());
   target_ = Eigen::VectorXd::Zero(kNumGaitSlots);
@@ -31,9 +39,10 @@ SarnForwardModel::SarnForwardModel(const SarnModelParams& params, std::uint64_t 
 SarnForwardModel::SarnForwardModel(const SarnModelParams& params, reservoir::Sarn sarn,
                                    Eigen::MatrixXd stored)
     : params_(params), sarn_(std::move(sarn)), stored_(std::move(stored)) {
+  CheckSarnShape(sarn_.params);
   if (stored_.rows() != sarn_.reservoir.units() || stored_.cols() != kNumGaitSlots) {
-    throw UserError("stored gait weights must be " + std::to_string(sarn_.reservoir.units()) + " x " +
-                    std::to_string(kNumGaitSlots));
+    throw UserError("stored gait weights must be " + std::to_string(sarn_.reservoir.units()) +
+                    " x " + std::to_string(kNumGaitSlots));
   }
   target_ = Eigen::VectorXd::Zero(kNumGaitSlots);
 }
@@ -69,6 +78,40 @@ double SarnForwardModel::WeightNorm(int slot) const {
 
 std::string SarnForwardModel::failure() const {
   return sarn_.readout.diverged() ? std::string("RLS diverged: ") + sarn_.readout.reason() : "";
+}
+
+nlohmann::json SarnForwardModel::ToJson() const {
+  nlohmann::json stored = nlohmann::json::array();
+  for (int g = 0; g < kNumGaitSlots; ++g) {
+    stored.push_back(std::isnan(stored_(0, g)) ? nlohmann::json(nullptr)
+                                               : reservoir::VectorToJson(stored_.col(g)));
+  }
+  return {{"sarn", reservoir::SarnToJson(sarn_)}, {"stored", std::move(stored)}};
+}
+
+std::unique_ptr<ForwardModel> SarnForwardModel::FromJson(const nlohmann::json& j,
+                                                         const std::string& where) {
+  ExpectKeys(j, {"sarn", "stored"}, where);
+  reservoir::Sarn sarn = reservoir::SarnFromJson(j["sarn"], where + ".sarn");
+  const nlohmann::json& slots = j["stored"];
+  if (!slots.is_array() || slots.size() != kNumGaitSlots) {
+    throw UserError(where + ".stored: expected " + std::to_string(kNumGaitSlots) +
+                    " gait slots (each null or N numbers), got " + DescribeJson(slots));
+  }
+  const int n = sarn.reservoir.units();
+  Eigen::MatrixXd stored(n, kNumGaitSlots);
+  for (int g = 0; g < kNumGaitSlots; ++g) {
+    const std::string at = where + ".stored[" + std::to_string(g) + "]";
+    stored.col(g) = slots[g].is_null() ? Eigen::VectorXd::Constant(n, std::nan(""))
+                                       : reservoir::VectorFromJson(slots[g], n, at);
+  }
+  SarnModelParams params;
+  params.sarn = sarn.params;
+  try {
+    return std::make_unique<SarnForwardModel>(params, std::move(sarn), std::move(stored));
+  } catch (const UserError& e) {
+    throw UserError(where + ": " + e.what());
+  }
 }
 
 }  // namespace sarnwalk::forward_model

@@ -83,7 +83,8 @@ target_link_libraries(sarnwalk PRIVATE sarnwalk_experiment sarnwalk_io CLI11::CL
 set_target_properties(sarnwalk PROPERTIES INSTALL_RPATH "${SARNWALK_MUJOCO_LIBDIR}")
 install(TARGETS sarnwalk RUNTIME DESTINATION bin)
 install(DIRECTORY models configs DESTINATION share/sarnwalk)
-install(PROGRAMS tools/plot_experiment.py tools/plot_training.py DESTINATION share/sarnwalk/tools)
+install(PROGRAMS tools/plot_experiment.py tools/plot_training.py tools/model_file.py
+        DESTINATION share/sarnwalk/tools)
 
 # Tests: tests/<module>/*_test.cc -> one executable per module, discovered by CTest.
 enable_testing()

@@ -16,7 +16,7 @@ fi
 
 echo
 echo "== every default course, 10 trials each, with the SARN forward models and without"
-"$bin" experiment behaviours --model "$out/train/forward_models.txt" --out "$out/behaviours"
+"$bin" experiment behaviours --model "$out/train/forward_models.json" --out "$out/behaviours"
 echo
-echo "outputs: $out/train (forward_models.txt, training.csv, summary.json, training.png),"
+echo "outputs: $out/train (forward_models.json, training.csv, summary.json, training.png),"
 echo "         $out/behaviours (trials.csv, conditions.json, records/, plot.png)"

@@ -213,14 +213,8 @@ std::unique_ptr<ForwardModel> ParseSarnPayload(std::string_view payload, const s
     for (int c = 0; c < kNumGaitSlots; ++c)
       stored(r, c) = t[c] == "nan" ? std::nan("") : in.Hex(t[c]);
   }
-  reservoir::Sarn sarn = ParseSarnText(payload.substr(in.pos()), where);
-  SarnModelParams params;
-  params.sarn = sarn.params;
-  try {
-    return std::make_unique<SarnForwardModel>(params, std::move(sarn), std::move(stored));
-  } catch (const UserError& e) {
-    throw UserError(where + ": " + e.what());
-  }
+  return SarnForwardModel::Loaded(ParseSarnText(payload.substr(in.pos()), where), std::move(stored),
+                                  where);
 }
 
 std::unique_ptr<ForwardModel> ParseNeuronPayload(std::string_view payload,

@@ -105,6 +105,11 @@ std::unique_ptr<ForwardModel> SarnForwardModel::FromJson(const nlohmann::json& j
     stored.col(g) = slots[g].is_null() ? Eigen::VectorXd::Constant(n, std::nan(""))
                                        : reservoir::VectorFromJson(slots[g], n, at);
   }
+  return Loaded(std::move(sarn), std::move(stored), where);
+}
+
+std::unique_ptr<ForwardModel> SarnForwardModel::Loaded(reservoir::Sarn sarn, Eigen::MatrixXd stored,
+                                                       const std::string& where) {
   SarnModelParams params;
   params.sarn = sarn.params;
   try {

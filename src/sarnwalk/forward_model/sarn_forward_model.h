@@ -71,6 +71,10 @@ class SarnForwardModel final : public ForwardModel {
   SarnForwardModel(const SarnModelParams& params, reservoir::Sarn sarn, Eigen::MatrixXd stored);
   // from ToJson()'s JSON; throws UserError naming `where` (file and place) and the problem.
   static std::unique_ptr<ForwardModel> FromJson(const nlohmann::json& j, const std::string& where);
+  // a saved model from its SARN and stored gait weights (as the second constructor, the params
+  // taken from the SARN); throws UserError "<where>: <problem>".
+  static std::unique_ptr<ForwardModel> Loaded(reservoir::Sarn sarn, Eigen::MatrixXd stored,
+                                              const std::string& where);
 
   std::string_view name() const override { return kName; }
   std::unique_ptr<ForwardModel> Clone() const override {

@@ -55,7 +55,7 @@ function(sarnwalk_module name)
   endif()
 endfunction()
 
-sarnwalk_module(common)
+sarnwalk_module(common DEPS nlohmann_json::nlohmann_json)
 # the commit being built, written at every build (cmake/commit.cmake), compiled into common
 set(_commit_cc ${CMAKE_BINARY_DIR}/generated/sarnwalk/commit.cc)
 add_custom_target(sarnwalk_commit
@@ -83,7 +83,8 @@ target_link_libraries(sarnwalk PRIVATE sarnwalk_experiment sarnwalk_io CLI11::CL
 set_target_properties(sarnwalk PROPERTIES INSTALL_RPATH "${SARNWALK_MUJOCO_LIBDIR}")
 install(TARGETS sarnwalk RUNTIME DESTINATION bin)
 install(DIRECTORY models configs DESTINATION share/sarnwalk)
-install(PROGRAMS tools/plot_experiment.py tools/plot_training.py DESTINATION share/sarnwalk/tools)
+install(PROGRAMS tools/plot_experiment.py tools/plot_training.py tools/model_file.py
+        DESTINATION share/sarnwalk/tools)
 
 # Tests: tests/<module>/*_test.cc -> one executable per module, discovered by CTest.
 enable_testing()
@@ -105,7 +106,8 @@ foreach(mod common neural reservoir forward_model control sim io experiment cli)
     target_compile_options(${mod}_tests PRIVATE ${SARNWALK_WARNINGS})
     target_include_directories(${mod}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
     target_compile_definitions(${mod}_tests PRIVATE SARNWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                               SARNWALK_BINARY="${CMAKE_BINARY_DIR}/sarnwalk")
+                               SARNWALK_BINARY="${CMAKE_BINARY_DIR}/sarnwalk"
+                               SARNWALK_PYTHON="${SARNWALK_VENV}/bin/python")
     target_link_libraries(${mod}_tests PRIVATE ${_deps_${mod}} GTest::gtest_main GTest::gmock)
     if(mod STREQUAL "cli")
       add_dependencies(${mod}_tests sarnwalk)  # the CLI tests run the real executable

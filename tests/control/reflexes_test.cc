@@ -3,33 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <variant>
 
+#include "control/reflex_harness.h"
 #include "sarnwalk/common/error.h"
 
 namespace sarnwalk::control {
 namespace {
 
 constexpr double kEps = 1e-12;
-using Legs = std::array<double, kNumLegs>;
-
-struct Harness {
-  ReflexParams reflex;
-  GapParams gap;
-  ClimbParams climb;
-  BackboneMode mode = BackboneMode::kNone;
-  ReflexRule rule = ReflexRule::kDeadBand;
-  ReflexState state;
-  neural::LegAdaptation out;
-  void Tick(const Legs& rf, const Legs& fc, const Legs& ctr, std::array<double, 2> range = {0, 0}) {
-    StepReflexes(reflex, gap, climb, mode, rule, rf, fc, ctr, range, state, out);
-  }
-};
-
-Legs All(double v) {
-  Legs a;
-  a.fill(v);
-  return a;
-}
 
 TEST(Reflexes, SearchingAccumulatesPositiveErrorInStanceAndResetsAtSwing) {
   Harness h;
@@ -37,26 +20,26 @@ TEST(Reflexes, SearchingAccumulatesPositiveErrorInStanceAndResetsAtSwing) {
   Legs rf = All(0.9), fc = All(0.9);
   fc[kR0] = fc[kR2] = 0.0;
   for (int t = 0; t < 5; ++t) h.Tick(rf, fc, All(-1.0));
-  EXPECT_NEAR(h.state.legs[kR0].search, 5 * 0.4, kEps);
+  EXPECT_NEAR(h.leg(kR0).search, 5 * 0.4, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);  // S = 2 is not above theta_s = 2 yet
   for (int t = 5; t < 10; ++t) h.Tick(rf, fc, All(-1.0));
-  EXPECT_NEAR(h.state.legs[kR0].search, 10 * 0.4, kEps);
+  EXPECT_NEAR(h.leg(kR0).search, 10 * 0.4, kEps);
   EXPECT_NEAR(h.out.ctr_offset_deg[kR0], 4.0 - 2.0, kEps);  // 1 deg per unit above theta_s
   EXPECT_NEAR(h.out.fti_offset_deg[kR0], 4.0 - 2.0, kEps);
   EXPECT_NEAR(h.out.ctr_offset_deg[kR2], 0.7 * 2.0, kEps);  // a hind leg gets hind_gain of it
-  EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);                 // the others feel what they expect
+  EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);                // the others feel what they expect
   // a smaller error inside the dead band does not accumulate
   fc[kR0] = 0.45;
   h.Tick(rf, fc, All(-1.0));
-  EXPECT_NEAR(h.state.legs[kR0].search, 10 * 0.4, kEps);
+  EXPECT_NEAR(h.leg(kR0).search, 10 * 0.4, kEps);
   fc[kR0] = 0.0;
   h.Tick(rf, fc, All(-1.0));
   // swing start: S back to 0, the stance's peak remembered
   Legs swing = All(-1.0);
   swing[kR0] = 0.5;
   h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.state.legs[kR0].search, 0.0);
-  EXPECT_NEAR(h.state.legs[kR0].search_peak_prev, 11 * 0.4, kEps);
+  EXPECT_EQ(h.leg(kR0).search, 0.0);
+  EXPECT_NEAR(h.leg(kR0).search_peak_prev, 11 * 0.4, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
 }
 
@@ -71,14 +54,14 @@ TEST(Reflexes, ElevationLiftsTheLegAfterAnEarlyContactInSwing) {
   Harness h;
   Legs swing = All(0.5);  // all legs lifted
   Legs rf = All(0.0), fc = All(0.0);
-  fc[kL0] = 1.0;          // L0 hits something while it should be in the air: Delta = -1
+  fc[kL0] = 1.0;  // L0 hits something while it should be in the air: Delta = -1
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL0].elevate, 0.5, kEps);  // |Delta| - d0
+  EXPECT_NEAR(h.leg(kL0).elevate, 0.5, kEps);  // |Delta| - d0
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL0].elevate, 1.0, kEps);
+  EXPECT_NEAR(h.leg(kL0).elevate, 1.0, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kL0], 0.0);  // not above the threshold 1 yet
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL0].elevate, 1.5, kEps);
+  EXPECT_NEAR(h.leg(kL0).elevate, 1.5, kEps);
   EXPECT_EQ(h.out.ctr_offset_deg[kL0], -20.0);  // elevate_ctr
   EXPECT_EQ(h.out.fti_offset_deg[kL0], 60.0);   // elevate_fti
 }
@@ -99,9 +82,9 @@ TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
   }
 }
 
-// the manoonpong2013 rule (reflexes.h), against the closed form of its low-passed foot signal:
-// a foot that expects contact (RF = 1) and feels none from a settled stance (f = -1) has
-// f_n = 1 - 2 0.8^n, e_n = f_n + 1, so S_n = 2n - 8 (1 - 0.8^n).
+// the manoonpong2013 rule (reflex_manoonpong2013.h) through Reflexes, against the closed form of
+// its low-passed foot signal: a foot that expects contact (RF = 1) and feels none from a settled
+// stance (f = -1) has f_n = 1 - 2 0.8^n, e_n = f_n + 1, so S_n = 2n - 8 (1 - 0.8^n).
 TEST(Reflexes, Manoonpong2013SearchingAccumulatesTheFilteredErrorWithoutDeadBand) {
   Harness h;
   h.rule = ReflexRule::kManoonpong2013;
@@ -110,7 +93,7 @@ TEST(Reflexes, Manoonpong2013SearchingAccumulatesTheFilteredErrorWithoutDeadBand
   for (int n = 1; n <= 12; ++n) {
     h.Tick(rf, fc, All(-1.0));
     const double s = 2.0 * n - 8.0 * (1.0 - std::pow(0.8, n));
-    ASSERT_NEAR(h.state.legs[kR0].search, s, 1e-9) << n;
+    ASSERT_NEAR(h.leg(kR0).search, s, 1e-9) << n;
     ASSERT_NEAR(h.out.ctr_offset_deg[kR0], std::min(s * 115.0 / 230.0, 30.0), 1e-9) << n;
     ASSERT_NEAR(h.out.fti_offset_deg[kR0], std::min(s * 110.0 / 230.0, 40.0), 1e-9) << n;
     // hind leg: the original's max_c_offset + 40
@@ -125,7 +108,7 @@ TEST(Reflexes, Manoonpong2013SearchingAccumulatesTheFilteredErrorWithoutDeadBand
   Legs swing = All(-1.0);
   swing[kR0] = 0.5;
   h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.state.legs[kR0].search, 0.0);
+  EXPECT_EQ(h.leg(kR0).search, 0.0);
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
 }
 
@@ -139,16 +122,16 @@ TEST(Reflexes, Manoonpong2013ElevationAccumulatesNegativeErrorAndClearsOnPositiv
   // from contact (f = -1) the lag of the filter alone is negative error: f_n = 1 - 2 0.8^n,
   // e_n = -2 0.8^n, E_n = 8 (1 - 0.8^n) (the original's elevation fired after every lift-off)
   for (int n = 1; n <= 200; ++n) h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL1].foot_signal, 1.0, 1e-12);
-  EXPECT_NEAR(h.state.legs[kL1].elevate, 8.0, 1e-9);
+  EXPECT_NEAR(h.own<Manoonpong2013Rule>(kL1).foot_signal, 1.0, 1e-12);
+  EXPECT_NEAR(h.leg(kL1).elevate, 8.0, 1e-9);
   h.Tick(All(1.0), fc, swing);  // one tick of positive error clears E
-  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  EXPECT_EQ(h.leg(kL1).elevate, 0.0);
   fc[kL1] = 1.0;
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL1].elevate, 0.4, 1e-9);
+  EXPECT_NEAR(h.leg(kL1).elevate, 0.4, 1e-9);
   EXPECT_EQ(h.out.ctr_offset_deg[kL1], 0.0);
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kL1].elevate, 0.4 + 0.72, 1e-9);
+  EXPECT_NEAR(h.leg(kL1).elevate, 0.4 + 0.72, 1e-9);
   EXPECT_TRUE(h.out.elevator[kL1]);  // the original elevator: commands set, TC frozen
   EXPECT_FALSE(h.out.elevator[kL0]);
   EXPECT_EQ(h.out.elevator_ctr_cmd, 1.0);
@@ -157,7 +140,7 @@ TEST(Reflexes, Manoonpong2013ElevationAccumulatesNegativeErrorAndClearsOnPositiv
   // now the model expects contact (RF = 1) while the foot is down-ish: e = 2 - (1 - f) > 0
   rf[kL1] = 1.0;
   h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  EXPECT_EQ(h.leg(kL1).elevate, 0.0);
   EXPECT_FALSE(h.out.elevator[kL1]);
 }
 
@@ -175,9 +158,10 @@ TEST(Reflexes, ParsesTheRuleNamesAndRejectsOthers) {
   }
 }
 
-// the dasgupta2015 rule (reflexes.h): a foot that expects contact (RF = 1) and feels none from a
-// settled stance (f = p = -1) has f_n = 1 - 2 0.8^n, p_n = -1, e_n = 2 - 2 0.8^n and the low-passed
-// ebar_n = sum_k 0.05 0.95^(n-k) e_k = 2 (1 - 0.95^n) - (0.08 / 0.15) (0.95^n - 0.8^n).
+// the dasgupta2015 rule (reflex_dasgupta2015.h) through Reflexes: a foot that expects contact
+// (RF = 1) and feels none from a settled stance (f = p = -1) has f_n = 1 - 2 0.8^n, p_n = -1,
+// e_n = 2 - 2 0.8^n and the low-passed ebar_n = sum_k 0.05 0.95^(n-k) e_k = 2 (1 - 0.95^n) - (0.08
+// / 0.15) (0.95^n - 0.8^n).
 double Dasgupta2015ErrorOfALostFoot(int n) {
   return 2.0 * (1.0 - std::pow(0.95, n)) - 0.08 / 0.15 * (std::pow(0.95, n) - std::pow(0.8, n));
 }
@@ -185,7 +169,7 @@ double Dasgupta2015ErrorOfALostFoot(int n) {
 TEST(Reflexes, Dasgupta2015SearchingIsAPidOfTheLowPassedErrorAboveItsThreshold) {
   Harness h;
   h.rule = ReflexRule::kDasgupta2015;
-  h.reflex.mi = 0.06;  // tetrapod
+  h.mi = 0.06;  // tetrapod
   const double kp = 10.0 + std::exp(0.66), kid = 0.5 + std::exp(0.66);
   Legs rf = All(1.0), fc = All(1.0);
   fc[kR0] = fc[kL2] = 0.0;
@@ -194,41 +178,43 @@ TEST(Reflexes, Dasgupta2015SearchingIsAPidOfTheLowPassedErrorAboveItsThreshold) 
   for (int n = 1; n <= 30; ++n) {
     h.Tick(rf, fc, All(-1.0));
     const double ebar = Dasgupta2015ErrorOfALostFoot(n);
-    ASSERT_NEAR(h.state.legs[kR0].error_lp, ebar, 1e-12) << n;
+    ASSERT_NEAR(h.own<Dasgupta2015Rule>(kR0).error_lp, ebar, 1e-12) << n;
     double a = 0;
     if (ebar > 0.45) {
       if (first_active == 0) first_active = n;
       sum += ebar;
       a = kp * ebar + kid * sum + kid * (ebar - Dasgupta2015ErrorOfALostFoot(n - 1));
     }
-    ASSERT_NEAR(h.state.legs[kR0].search, a, 1e-9) << n;
+    ASSERT_NEAR(h.leg(kR0).search, a, 1e-9) << n;
     // the offsets scale with the previous stance's last value, 0 in the first stance
     ASSERT_EQ(h.out.ctr_offset_deg[kR0], 0.0) << n;
-    ASSERT_EQ(h.state.legs[kR1].search, 0.0);  // feels what it expects: no error at all
+    ASSERT_EQ(h.leg(kR1).search, 0.0);  // feels what it expects: no error at all
   }
   EXPECT_EQ(first_active, 9);  // ebar_8 = 0.409, ebar_9 = 0.475
-  const double last = h.state.legs[kR0].search;
+  const double last = h.leg(kR0).search;
   // a swing keeps that value and resets A and I; the next stance's offsets are
   // (A_prev / 100) A 115/230 deg (hind legs 115/270), capped like the other rules
   Legs swing = All(-1.0);
   swing[kR0] = swing[kL2] = 0.5;
   h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.state.legs[kR0].search, 0.0);
-  EXPECT_EQ(h.state.legs[kR0].search_prev, last);
-  EXPECT_EQ(h.state.legs[kR0].error_sum, 0.0);
+  EXPECT_EQ(h.leg(kR0).search, 0.0);
+  EXPECT_EQ(h.own<Dasgupta2015Rule>(kR0).search_prev, last);
+  EXPECT_EQ(h.own<Dasgupta2015Rule>(kR0).error_sum, 0.0);
   h.Tick(rf, fc, All(-1.0));
-  const double a = h.state.legs[kR0].search;
+  const double a = h.leg(kR0).search;
   EXPECT_GT(a, 0.0);
   EXPECT_NEAR(h.out.ctr_offset_deg[kR0], std::min(last / 100.0 * a * 115.0 / 230.0, 30.0), 1e-9);
   EXPECT_NEAR(h.out.fti_offset_deg[kR0], std::min(last / 100.0 * a * 110.0 / 230.0, 40.0), 1e-9);
-  const auto& l2 = h.state.legs[kL2];
+  const double l2_prev = h.own<Dasgupta2015Rule>(kL2).search_prev;
   EXPECT_NEAR(h.out.ctr_offset_deg[kL2],
-              std::min(l2.search_prev / 100.0 * l2.search * 115.0 / 270.0, 30.0 * 230.0 / 270.0),
+              std::min(l2_prev / 100.0 * h.leg(kL2).search * 115.0 / 270.0, 30.0 * 230.0 / 270.0),
               1e-9);
   // the value is capped at rc_search_max
-  h.reflex.rc_search_max = 5.0;
-  h.Tick(rf, fc, All(-1.0));
-  EXPECT_EQ(h.state.legs[kR0].search, 5.0);
+  Harness capped;
+  capped.rule = ReflexRule::kDasgupta2015;
+  capped.reflex.dasgupta2015.rc_search_max = 5.0;
+  for (int n = 1; n <= 9; ++n) capped.Tick(rf, fc, All(-1.0));
+  EXPECT_EQ(capped.leg(kR0).search, 5.0);  // A_9 = kp 0.475 + ... > 5
 }
 
 // elevation: in swing E += |ebar| while ebar < 0.35 (signed), else E = 0; E = 0 in stance. A
@@ -239,16 +225,16 @@ TEST(Reflexes, Dasgupta2015ElevationAccumulatesTheLowPassedErrorInSwing) {
   h.rule = ReflexRule::kDasgupta2015;
   Legs swing = All(0.5), rf = All(0.0), fc = All(0.0);
   for (int n = 1; n <= 300; ++n) h.Tick(rf, fc, swing);  // f and p go to +1 together: no error
-  EXPECT_NEAR(h.state.legs[kL1].foot_signal, 1.0, 1e-12);
-  EXPECT_NEAR(h.state.legs[kL1].error_lp, 0.0, 1e-12);
-  EXPECT_NEAR(h.state.legs[kL1].elevate, 0.0, 1e-12);
+  EXPECT_NEAR(h.own<Dasgupta2015Rule>(kL1).foot_signal, 1.0, 1e-12);
+  EXPECT_NEAR(h.own<Dasgupta2015Rule>(kL1).error_lp, 0.0, 1e-12);
+  EXPECT_NEAR(h.leg(kL1).elevate, 0.0, 1e-12);
   fc[kL1] = 1.0;
-  double e = h.state.legs[kL1].elevate;
+  double e = h.leg(kL1).elevate;
   for (int n = 1; n <= 12; ++n) {
     h.Tick(rf, fc, swing);
     e += Dasgupta2015ErrorOfALostFoot(n);
-    ASSERT_NEAR(h.state.legs[kL1].error_lp, -Dasgupta2015ErrorOfALostFoot(n), 1e-9) << n;
-    ASSERT_NEAR(h.state.legs[kL1].elevate, e, 1e-9) << n;
+    ASSERT_NEAR(h.own<Dasgupta2015Rule>(kL1).error_lp, -Dasgupta2015ErrorOfALostFoot(n), 1e-9) << n;
+    ASSERT_NEAR(h.leg(kL1).elevate, e, 1e-9) << n;
     ASSERT_EQ(h.out.elevator[kL1], n >= 6) << n;
   }
   EXPECT_TRUE(h.out.elevator[kL1]);  // the original elevator, as manoonpong2013
@@ -257,16 +243,16 @@ TEST(Reflexes, Dasgupta2015ElevationAccumulatesTheLowPassedErrorInSwing) {
   // a low-passed error of 0.35 or more (contact expected, none felt) clears E
   rf[kL1] = 1.0;
   fc[kL1] = 0.0;
-  while (h.state.legs[kL1].error_lp < 0.35) h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  while (h.own<Dasgupta2015Rule>(kL1).error_lp < 0.35) h.Tick(rf, fc, swing);
+  EXPECT_EQ(h.leg(kL1).elevate, 0.0);
   EXPECT_FALSE(h.out.elevator[kL1]);
   // and so does a stance
   rf[kL1] = 0.0;
   fc[kL1] = 1.0;
   for (int n = 0; n < 20; ++n) h.Tick(rf, fc, swing);
-  EXPECT_GT(h.state.legs[kL1].elevate, 0.7);
+  EXPECT_GT(h.leg(kL1).elevate, 0.7);
   h.Tick(rf, fc, All(-1.0));
-  EXPECT_EQ(h.state.legs[kL1].elevate, 0.0);
+  EXPECT_EQ(h.leg(kL1).elevate, 0.0);
   EXPECT_FALSE(h.out.elevator[kL1]);
 }
 
@@ -282,7 +268,7 @@ TEST(Reflexes, GapCrossingTiltsUpThenTimesOut) {
   swing[kR0] = swing[kL0] = 0.5;
   h.Tick(rf, fc, swing);  // swing: the stance's peak becomes S_prev and drives the backbone
   const double g = 10 * 0.4;
-  EXPECT_NEAR(h.state.gap_signal, g, 1e-9);
+  EXPECT_NEAR(h.state().gap.signal, g, 1e-9);
   EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal + 0.03 * g, 1e-9);
   EXPECT_NEAR(h.out.tc_offset_deg[kR0], g, 1e-9);
   EXPECT_NEAR(h.out.fti_offset_deg[kL0], 1.5 * g, 1e-9);
@@ -295,7 +281,7 @@ TEST(Reflexes, GapCrossingTiltsUpThenTimesOut) {
   for (int k = 82; k <= 101; ++k) h.Tick(rf, fc, swing);
   EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal, 1e-9);  // k = 101: back to normal
   for (int k = 102; k <= 201; ++k) h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.state.gap_counter, 0);  // k > 200: counter restarts
+  EXPECT_EQ(h.state().gap.counter, 0);  // k > 200: counter restarts
 }
 
 TEST(Reflexes, ClimbingTiltsUpAtAnObstacleAndDownAfterFrontFootLoss) {
@@ -303,7 +289,7 @@ TEST(Reflexes, ClimbingTiltsUpAtAnObstacleAndDownAfterFrontFootLoss) {
   h.mode = BackboneMode::kClimb;
   for (int t = 0; t < 100; ++t) h.Tick(All(1.0), All(1.0), All(-1.0), {0.8, 0.3});
   // n0 -> 0.8 (low-pass 0.9 for 100 ticks), tilt = min(1.5 n0, 0.5)
-  EXPECT_NEAR(h.state.climb_n0, 0.8 * (1 - std::pow(0.9, 100)), 1e-9);
+  EXPECT_NEAR(h.state().climb.n0, 0.8 * (1 - std::pow(0.9, 100)), 1e-9);
   EXPECT_NEAR(h.out.backbone, neural::kBackboneNormal + 0.5, 1e-9);
   // obstacle gone, front feet off the ground: the front tilts down
   Legs fc = All(1.0);
@@ -324,27 +310,27 @@ TEST(Reflexes, ElevationMemoryLiftsTheNextSwing) {
   h.Tick(rf, fc, swing);
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
   h.Tick(rf, fc, swing);  // E = 1.5 > 1: lifted from now on in this swing
-  EXPECT_EQ(h.out.ctr_offset_deg[kR0], -h.reflex.elevate_ctr);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], -h.reflex.dead_band.elevate_ctr);
   h.Tick(rf, fc, stance);  // stance: no elevation
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
   fc[kR0] = 0.0;  // swing 2: no early contact at all, yet lifted from its first tick
   h.Tick(rf, fc, swing);
-  EXPECT_NEAR(h.state.legs[kR0].elevate_prev, 1.5, kEps);
-  EXPECT_EQ(h.out.ctr_offset_deg[kR0], -h.reflex.elevate_ctr);
-  EXPECT_EQ(h.out.fti_offset_deg[kR0], h.reflex.elevate_fti);
+  EXPECT_NEAR(h.own<DeadBandRule>(kR0).elevate_prev, 1.5, kEps);
+  EXPECT_EQ(h.out.ctr_offset_deg[kR0], -h.reflex.dead_band.elevate_ctr);
+  EXPECT_EQ(h.out.fti_offset_deg[kR0], h.reflex.dead_band.elevate_fti);
   EXPECT_EQ(h.out.ctr_offset_deg[kR1], 0.0);  // the other legs did not hit anything
   h.Tick(rf, fc, stance);
   h.Tick(rf, fc, swing);  // swing 3: the previous swing was clean, no lift
   EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
   // switched off, the memory does nothing
-  h.reflex.elevate_memory = false;
-  h.state = ReflexState{};
+  Harness off;
+  off.reflex.dead_band.elevate_memory = false;
   fc[kR0] = 1.0;
-  for (int t = 0; t < 4; ++t) h.Tick(rf, fc, swing);
+  for (int t = 0; t < 4; ++t) off.Tick(rf, fc, swing);
   fc[kR0] = 0.0;
-  h.Tick(rf, fc, stance);
-  h.Tick(rf, fc, swing);
-  EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
+  off.Tick(rf, fc, stance);
+  off.Tick(rf, fc, swing);
+  EXPECT_EQ(off.out.ctr_offset_deg[kR0], 0.0);
 }
 
 // own addition: in climb mode a middle or hind leg pushes down (+ elevate_stance_ctr) in the stance
@@ -353,20 +339,20 @@ TEST(Reflexes, SwingReachAfterAnElevatedSwingInClimbMode) {
   for (BackboneMode mode : {BackboneMode::kClimb, BackboneMode::kNone}) {
     Harness h;
     h.mode = mode;
-    h.reflex.elevate_tc_middle = 0.5;
-    ASSERT_GT(h.reflex.elevate_tc, 0.0);  // on by default
+    h.reflex.climb_legs.elevate_tc_middle = 0.5;
+    ASSERT_GT(h.reflex.climb_legs.elevate_tc, 0.0);  // on by default
     const Legs swing = All(0.5), stance = All(-1.0);
     Legs fc = All(0.0);
     fc[kR0] = fc[kL1] = fc[kR2] = 1.0;  // these feet hit something in swing: E = 0.5 per tick
     for (int t = 0; t < 2; ++t) h.Tick(All(0.0), fc, swing);
     for (const auto& o : h.out.tc_offset_deg) EXPECT_EQ(o, 0.0);  // E = 1 is not above theta_e
     h.Tick(All(0.0), fc, swing);
-    const double reach = mode == BackboneMode::kClimb ? h.reflex.elevate_tc : 0.0;
+    const double reach = mode == BackboneMode::kClimb ? h.reflex.climb_legs.elevate_tc : 0.0;
     EXPECT_EQ(h.out.tc_offset_deg[kR0], reach);
     EXPECT_EQ(h.out.tc_offset_deg[kL1], 0.5 * reach);  // a middle leg: x elevate_tc_middle
     EXPECT_EQ(h.out.tc_offset_deg[kR2], reach);
     EXPECT_EQ(h.out.tc_offset_deg[kL0], 0.0);  // its swing met nothing
-    h.Tick(All(1.0), All(1.0), stance);  // and in the stance after it
+    h.Tick(All(1.0), All(1.0), stance);        // and in the stance after it
     EXPECT_EQ(h.out.tc_offset_deg[kR0], reach);
     EXPECT_EQ(h.out.tc_offset_deg[kL0], 0.0);
   }
@@ -379,9 +365,9 @@ TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
     const Legs swing = All(0.5), stance = All(-1.0);
     // every foot touches throughout the swing: E = 0.5 per tick
     for (int t = 0; t < 4; ++t) h.Tick(All(0.0), All(1.0), swing);
-    EXPECT_EQ(h.out.ctr_offset_deg[kR1], -h.reflex.elevate_ctr);
+    EXPECT_EQ(h.out.ctr_offset_deg[kR1], -h.reflex.dead_band.elevate_ctr);
     h.Tick(All(1.0), All(1.0), stance);  // stance with the predicted contact: no searching
-    const double lift = mode == BackboneMode::kClimb ? h.reflex.elevate_stance_ctr : 0.0;
+    const double lift = mode == BackboneMode::kClimb ? h.reflex.climb_legs.elevate_stance_ctr : 0.0;
     for (Leg leg : {kR1, kR2, kL1, kL2}) EXPECT_EQ(h.out.ctr_offset_deg[leg], lift);
     EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
     EXPECT_EQ(h.out.ctr_offset_deg[kL0], 0.0);
@@ -396,60 +382,103 @@ TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
   }
 }
 
-}  // namespace
-}  // namespace sarnwalk::control
-
-#include "sarnwalk/control/adaptive_controller.h"
-#include "sarnwalk/forward_model/adaptive_neuron.h"
-#include "sarnwalk/neural/gaits.h"
-
-namespace sarnwalk::control {
-namespace {
-
-TEST(AdaptiveController, RejectsANanSensorWithAClearMessage) {
-  ControllerConfig config;
-  config.gait = "tetrapod";
-  AdaptiveController controller(config);
-  SensorFrame frame;
-  controller.Step(frame);
-  frame.foot_contact[kR2] = std::nan("");
-  try {
-    controller.Step(frame);
-    FAIL() << "no error for a NaN foot contact";
-  } catch (const UserError& e) {
-    EXPECT_STREQ(e.what(), "sensor foot_contact R2 must be in [0, 1], got nan");
-  }
+TEST(Reflexes, AutoIsTheForwardModelsOwnRuleAndNoModelsTheDeadBandRule) {
+  ReflexParams p;
+  EXPECT_EQ(ResolveReflexRule(p, "sarn"), ReflexRule::kDeadBand);
+  EXPECT_EQ(ResolveReflexRule(p, "adaptive-neuron"), ReflexRule::kManoonpong2013);
+  EXPECT_EQ(ResolveReflexRule(p, ""), ReflexRule::kDeadBand);
+  p.rule_sarn = "dasgupta2015";
+  EXPECT_EQ(ResolveReflexRule(p, "sarn"), ReflexRule::kDasgupta2015);
+  p.rule = "manoonpong2013";
+  EXPECT_EQ(ResolveReflexRule(p, "sarn"), ReflexRule::kManoonpong2013);
+  EXPECT_EQ(ResolveReflexRule(p, "adaptive-neuron"), ReflexRule::kManoonpong2013);
+  EXPECT_EQ(ResolveReflexRule(p, ""), ReflexRule::kDeadBand);
+  p.rule = "pid";
+  EXPECT_THROW(ResolveReflexRule(p, ""), UserError);
+  EXPECT_THROW(MakeReflexRule(ReflexRule::kAuto, ReflexParams{}, 0.06), std::invalid_argument);
 }
 
-TEST(AdaptiveController, TheAutoRuleIsTheForwardModelsOwnAndTheControlConditionHasNoLegReflexes) {
-  forward_model::LegModels an;
-  for (auto& m : an) m = std::make_unique<forward_model::AdaptiveNeuronModel>();
-  ControllerConfig config;
-  config.forward_models = &an;
-  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kManoonpong2013);
-  config.reflex.rule = "dead-band";
-  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDeadBand);
-  config.reflex.rule = "auto";  // auto gives each kind of model the rule configured for it
-  config.reflex.rule_adaptive_neuron = "dasgupta2015";
-  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDasgupta2015);
-  config.reflex.rule_adaptive_neuron = "auto";
-  EXPECT_THROW(AdaptiveController{config}, UserError);
-  config.reflex.rule_adaptive_neuron = "manoonpong2013";
-  // without forward models the prediction is the contact: only the dead-band rule makes that
-  // zero error, whatever the rule asked for
-  config.forward_models = nullptr;
-  config.reflex.rule = "manoonpong2013";
-  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDeadBand);
-  config.reflex.rule = "pid";
-  EXPECT_THROW(AdaptiveController{config}, UserError);
-  // the dasgupta2015 rule takes its PID gains from the MI of the gait in use
-  config.forward_models = &an;
-  config.reflex.rule = "dasgupta2015";
-  for (const char* gait : {"wave", "tetrapod", "caterpillar"}) {
-    config.gait = gait;
-    const AdaptiveController c(config);
-    EXPECT_EQ(c.reflex_rule(), ReflexRule::kDasgupta2015);
-    EXPECT_EQ(c.reflex_params().mi, neural::GaitMi(gait)) << gait;
+// per leg a 40-tick step (12 ticks of swing) with the phase shifted by 7 ticks from leg to leg; a
+// model that predicts the contact of a plain step, and feet that lose the ground in every third
+// stance and hit something late in every third swing.
+ReflexInput VaryingInput(int t) {
+  ReflexInput in;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const int k = (t + 7 * i) % 40, step = (t + 7 * i) / 40;
+    const bool swing = k < 12;
+    in.ctr_premotor[i] = swing ? 0.5 : -1.0;
+    in.rf[i] = swing ? 0.05 : 0.95;
+    in.fc[i] = swing ? (step % 3 == 2 && k > 6 ? 1.0 : 0.0) : (step % 3 == 1 ? 0.1 : 0.9);
+  }
+  in.front_range = {(t % 60) / 60.0, (t % 45) / 90.0};
+  return in;
+}
+
+void ExpectSameAdaptation(const neural::LegAdaptation& a, const neural::LegAdaptation& b) {
+  ASSERT_EQ(a.tc_offset_deg, b.tc_offset_deg);
+  ASSERT_EQ(a.ctr_offset_deg, b.ctr_offset_deg);
+  ASSERT_EQ(a.fti_offset_deg, b.fti_offset_deg);
+  ASSERT_EQ(a.backbone, b.backbone);
+  ASSERT_EQ(a.elevator, b.elevator);
+  ASSERT_EQ(a.elevator_ctr_cmd, b.elevator_ctr_cmd);
+  ASSERT_EQ(a.elevator_fti_cmd, b.elevator_fti_cmd);
+}
+
+// the rule MakeReflexRule selects from `p`, run through Reflexes, against `direct` run through
+// StepReflexes; returns the number of ticks with a searching offset at its cap.
+template <class Rule>
+int ExpectSelectedIsDirect(const ReflexSetup& setup, ReflexRule rule, Rule direct,
+                           const ReflexParams& p, double mi) {
+  Reflexes selected(setup, MakeReflexRule(rule, p, mi));
+  EXPECT_TRUE(std::holds_alternative<Rule>(selected.rule()));
+  ReflexState state;
+  int capped = 0;
+  for (int t = 0; t < 800; ++t) {
+    neural::LegAdaptation a, b;
+    const ReflexInput in = VaryingInput(t);
+    selected.Step(in, a);
+    StepReflexes(setup, in, direct, state, b);
+    ExpectSameAdaptation(a, b);
+    for (int i = 0; i < kNumLegs; ++i) {
+      const auto& x = selected.state().legs[i];
+      const auto& y = state.legs[i];
+      EXPECT_EQ(x.search, y.search);
+      EXPECT_EQ(x.elevate, y.elevate);
+      EXPECT_EQ(x.search_peak_prev, y.search_peak_prev);
+      EXPECT_EQ(x.elevating, y.elevating);
+      capped += a.ctr_offset_deg[i] == p.dead_band.search_ctr_max;
+    }
+    EXPECT_EQ(selected.state().backbone_offset, state.backbone_offset);
+  }
+  return capped;
+}
+
+TEST(Reflexes, TheSelectedRuleIsTheRuleUnitUsedDirectly) {
+  ReflexParams p;  // other values than the defaults, so that a parameter lost on the way shows
+  p.dead_band.d0 = 0.3;
+  p.dead_band.search_threshold = 0.5;
+  p.dead_band.search_ctr_max = 1.5;
+  p.manoonpong2013.an_ctr_gain = 0.9;
+  p.manoonpong2013.an_foot_filter = 0.3;
+  p.manoonpong2013.an_elevate_threshold = 1.5;
+  p.dasgupta2015.rc_search_threshold = 0.2;
+  p.dasgupta2015.rc_prev_scale = 1.0;
+  p.climb_legs.elevate_tc = 30.0;
+  const double mi = 0.18;
+  const SearchLimits limits{p.dead_band.search_ctr_max, p.dead_band.search_fti_max};
+  for (BackboneMode mode : {BackboneMode::kNone, BackboneMode::kGap, BackboneMode::kClimb}) {
+    const ReflexSetup setup{mode, p.climb_legs, GapParams{}, ClimbParams{}};
+    const bool legs_act = mode != BackboneMode::kGap;
+    EXPECT_EQ(
+        ExpectSelectedIsDirect(setup, ReflexRule::kDeadBand, DeadBandRule(p.dead_band), p, mi) > 0,
+        legs_act);
+    EXPECT_EQ(ExpectSelectedIsDirect(setup, ReflexRule::kManoonpong2013,
+                                     Manoonpong2013Rule(p.manoonpong2013, limits), p, mi) > 0,
+              legs_act);
+    EXPECT_EQ(ExpectSelectedIsDirect(setup, ReflexRule::kDasgupta2015,
+                                     Dasgupta2015Rule(p.dasgupta2015, p.manoonpong2013, limits, mi),
+                                     p, mi) > 0,
+              legs_act);
   }
 }
 

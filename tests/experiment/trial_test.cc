@@ -73,14 +73,14 @@ TEST(Trial, SuccessAndTraverseTimeWhenTheGoalIsCrossed) {
 TEST(Trial, CourseDefaultsAreDefaultsThatAConfigOverrides) {
   const TrialParams rough = TrialDefaultsFor("rough");
   EXPECT_EQ(rough.course, "rough");
-  EXPECT_EQ(rough.reflex.search_ctr_gain, 3.0);
-  EXPECT_EQ(rough.reflex.search_fti_max, 60.0);
+  EXPECT_EQ(rough.reflex.dead_band.search_ctr_gain, 3.0);
+  EXPECT_EQ(rough.reflex.dead_band.search_fti_max, 60.0);
   const TrialParams stairs = TrialDefaultsFor("stairs");
-  EXPECT_EQ(stairs.reflex.search_ctr_gain, control::ReflexParams{}.search_ctr_gain);
+  EXPECT_EQ(stairs.reflex.dead_band.search_ctr_gain, control::ReflexParams{}.dead_band.search_ctr_gain);
   TrialParams mine = TrialDefaultsFor("rough");
   io::Configure(mine, {}, {"reflex.search_ctr_gain=1.5"});
-  EXPECT_EQ(mine.reflex.search_ctr_gain, 1.5);
-  EXPECT_EQ(mine.reflex.search_fti_gain, 3.0);
+  EXPECT_EQ(mine.reflex.dead_band.search_ctr_gain, 1.5);
+  EXPECT_EQ(mine.reflex.dead_band.search_fti_gain, 3.0);
 }
 
 TEST(Trial, SameSeedGivesBitIdenticalResult) {

@@ -25,30 +25,24 @@ int GaitSlot(std::string_view gait) {
 }
 
 AdaptiveController::AdaptiveController(const ControllerConfig& config)
-    : params_(config), mode_(ParseBackboneMode(config.reflex.backbone)),
-      network_(NetworkParams(config)) {
+    : params_(config), network_(NetworkParams(config)) {
+  const ReflexSetup setup = MakeReflexSetup(config.reflex, config.gap, config.climb);
   Validate(params_.reflex);
   Validate(params_.gap);
   Validate(params_.climb);
-  params_.reflex.mi = neural::GaitMi(config.gait);  // the dasgupta2015 rule's PID gains
   const LegModels* models = config.forward_models;
   if (models != nullptr && (*models)[0]) {
     const int slot = GaitSlot(config.gait);
     for (int i = 0; i < kNumLegs; ++i) {
-      if (!(*models)[i]) throw UserError("forward model of leg " + std::string(kLegNames[i]) + " missing");
+      if (!(*models)[i]) {
+        throw UserError("forward model of leg " + std::string(kLegNames[i]) + " missing");
+      }
       models_[i] = (*models)[i]->Clone();
       models_[i]->SelectGait(slot);
     }
   }
-  rule_ = ParseReflexRule(config.reflex.rule);
-  if (!models_[0]) {
-    // the control condition: the prediction is the contact itself (Step), which only the
-    // dead-band rule turns into zero error whatever `rule` says
-    rule_ = ReflexRule::kDeadBand;
-  } else if (rule_ == ReflexRule::kAuto) {  // the rule of the forward models (reflexes.h)
-    const bool an = models_[0]->name() == "adaptive-neuron";
-    rule_ = ParseReflexRule(an ? config.reflex.rule_adaptive_neuron : config.reflex.rule_sarn);
-  }
+  rule_ = ResolveReflexRule(config.reflex, models_[0] ? models_[0]->name() : std::string_view());
+  reflexes_ = Reflexes(setup, MakeReflexRule(rule_, config.reflex, neural::GaitMi(config.gait)));
   Reset();
 }
 
@@ -57,11 +51,11 @@ void AdaptiveController::Reset() {
   for (auto& m : models_) {
     if (m) m->ResetState();
   }
-  reflex_ = ReflexState{};
+  reflexes_.Reset();
   adaptation_ = neural::LegAdaptation{};
   rf_.fill(0.0);
   ctr_.fill(-1.0);
-  // the pre-roll (reflexes.h preroll_ticks): network and forward models settle, no command is sent
+  // the pre-roll (ReflexParams::preroll_ticks): network and models settle, no command is sent
   for (int t = 0; t < params_.reflex.preroll_ticks; ++t) {
     network_.Step(neural::LegAdaptation{});
     for (int i = 0; i < kNumLegs; ++i) {
@@ -78,11 +72,10 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     // without forward models every prediction equals the contact: no error, no leg reflexes; the
     // range-sensor backbone control (climb mode) still acts, so both conditions share it
     const auto& rf = has_forward_models() ? rf_ : sensors.foot_contact;
-    StepReflexes(params_.reflex, params_.gap, params_.climb, mode_, rule_, rf,
-                 sensors.foot_contact, ctr_, sensors.front_range, reflex_, adaptation_);
+    reflexes_.Step({rf, sensors.foot_contact, ctr_, sensors.front_range}, adaptation_);
     if (ticks_ < params_.warmup_ticks) adaptation_ = neural::LegAdaptation{};
   }
-  // the posture offsets (lift_body_up) act from the first tick in both conditions
+  // the posture offsets (the body lift) act from the first tick in both conditions
   neural::LegAdaptation applied = adaptation_;
   for (int i = 0; i < kNumLegs; ++i) {
     applied.ctr_offset_deg[i] += params_.reflex.stance_ctr;

@@ -1,17 +1,21 @@
 #pragma once
 // The closed-loop adaptive controller of Dasgupta et al. 2015 (Fig. 1a, Fig. 2a): the CPG-based
-// locomotion network (neural/) makes the rhythm; each leg's forward model (forward_model/) turns the
-// efference copy of its CTr premotor signal into the foot contact it expects; the difference to the
-// real contact drives searching, elevation and backbone control (reflexes.h), whose offsets shape the
-// next motor commands. Without forward models (the control condition) the same network walks with
-// no forward-model reflexes; the range-sensor backbone control of the climb mode acts in both.
+// locomotion network (neural/) makes the rhythm; each leg's forward model (forward_model/) turns
+// the efference copy of its CTr premotor signal into the foot contact it expects; the difference to
+// the real contact drives searching, elevation and backbone control (reflexes.h), whose offsets
+// shape the next motor commands. Without forward models (the control condition) the same network
+// walks with no forward-model reflexes; the range-sensor backbone control of the climb mode acts in
+// both.
+//
+// The reflex rule is chosen once, here: ResolveReflexRule (`reflex.rule`, `auto` = the forward
+// models' own) and MakeReflexRule with the MI of the gait (reflexes.h).
 //
 // Reset() first runs the network and the forward models for `reflex.preroll_ticks` ticks without
-// sending a command (own addition: the reservoirs' start transient otherwise gives prediction errors
-// of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The posture offsets
-// `reflex.stance_ctr/stance_fti` (reference 5.2 lift_body_up) are added to every leg's CTr/FTi
-// offsets from the first tick; both act in both conditions, so the control condition still differs
-// only by having no forward-model reflexes.
+// sending a command (own addition: the reservoirs' start transient otherwise gives prediction
+// errors of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The posture
+// offsets `reflex.stance_ctr/stance_fti` (the original controller's body lift) are added to every
+// leg's CTr/FTi offsets from the first tick; both act in both conditions, so the control condition
+// still differs only by having no forward-model reflexes.
 //
 // One tick (sensors of the last tick in, commands out):
 //   1. Delta = RF(t-1) - FC(t-1) per leg, with RF(t-1) predicted from the efference copy m_C(t-1)
@@ -44,22 +48,22 @@ class AdaptiveController final : public Controller {
   // throws UserError for a sensor value that is not finite or out of its range (CheckSensorFrame).
   const MotorCommand& Step(const SensorFrame& sensors) override;
 
-  const ReflexState& reflex_state() const { return reflex_; }
+  const ReflexState& reflex_state() const { return reflexes_.state(); }
   const neural::LegAdaptation& adaptation() const { return adaptation_; }
   const std::array<double, kNumLegs>& prediction() const { return rf_; }
   const neural::LocomotionNetwork& network() const { return network_; }
   bool has_forward_models() const { return static_cast<bool>(models_[0]); }
   ReflexRule reflex_rule() const { return rule_; }
-  // the reflex parameters in use (with `mi` set from the gait)
   const ReflexParams& reflex_params() const { return params_.reflex; }
+  // the rule unit in use, its setup and state.
+  const Reflexes& reflexes() const { return reflexes_; }
 
  private:
   ControllerConfig params_;
-  BackboneMode mode_;
-  ReflexRule rule_;  // resolved: never kAuto
   neural::LocomotionNetwork network_;
   LegModels models_;
-  ReflexState reflex_;
+  ReflexRule rule_ = ReflexRule::kDeadBand;  // resolved: never kAuto
+  Reflexes reflexes_;
   neural::LegAdaptation adaptation_;
   std::array<double, kNumLegs> rf_{};   // predictions for the last efference copies
   std::array<double, kNumLegs> ctr_{};  // the last efference copies

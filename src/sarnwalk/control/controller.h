@@ -1,11 +1,11 @@
 #pragma once
 // The controller interface: one Step() per control tick maps the robot's sensors to its 19 motor
 // commands (common/amos2.h). Every controller of the project implements it (the open-loop CPG gait
-// player now, the adaptive SARN controller later), so trials, sweeps and the CLI treat them alike.
-// Controllers never see MuJoCo. Step() must not allocate (STYLE.md item 1).
+// player and the adaptive controller with forward models), so trials, sweeps and the CLI treat them
+// alike. Controllers never see MuJoCo. Step() must not allocate: it runs once per control tick.
 //
-// Controllers are looked up by name in one list (controller_registry.cc, STYLE.md item 11):
-// adding one is one new file and one line.
+// Controllers are looked up by name in one list (controller_registry.cc): adding one is one new
+// file and one line.
 #include <memory>
 #include <string>
 #include <string_view>

@@ -1,7 +1,7 @@
-// The controller list: one line per controller (STYLE.md item 11).
+// The controller list, looked up by name: one line per controller.
 #include "sarnwalk/common/error.h"
-#include "sarnwalk/control/controller.h"
 #include "sarnwalk/control/adaptive_controller.h"
+#include "sarnwalk/control/controller.h"
 #include "sarnwalk/control/open_loop_controller.h"
 
 namespace sarnwalk::control {

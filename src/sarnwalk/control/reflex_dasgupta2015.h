@@ -1,0 +1,109 @@
+#pragma once
+// The dasgupta2015 rule (`reflex.rule = dasgupta2015`): the error path of the authors' reservoir
+// controller for this paper, in the units of manoonpong2013, whose foot filter, offset mapping and
+// elevator it uses unchanged (reflex_manoonpong2013.h, the `an_*` keys). Shared pieces:
+// reflex_leg.h.
+//
+//   f(t) as in manoonpong2013;  p(t) = a (1 - 2 RF(t)) + (1 - a) p(t-1): the prediction through
+//     the same low-pass (the authors' network learned f itself; the SARN models predict the
+//     contact, eq. 8, so the filter is applied to the prediction);  e = f - p = 2 LP(Delta)
+//   ebar(t) = l ebar(t-1) + (1 - l) e(t),  l = rc_error_lowpass = 0.95
+//   stance, |ebar| > rc_search_threshold = 0.45:  I += |ebar|,
+//     A = min(kp |ebar| + ki I + kd (ebar(t) - ebar(t-1)), rc_search_max = 500),
+//     kp = 10 + exp(11 MI), ki = kd = 0.5 + exp(11 MI)   (MI of the CPG, given at construction)
+//   stance, |ebar| <= rc_search_threshold:  A = 0 (I kept)
+//   swing:  E += |ebar| while ebar < rc_elevate_below = 0.35, else E = 0;  stance: E = 0
+//   first tick of a swing: A_prev = A of the last stance tick, I = 0 (A sits in S's place, so
+//     the shared resets clear it)
+//   offsets (stance): the original mapping with a = (A_prev / rc_prev_scale) A, rc_prev_scale =
+//     the original's max_scale = 100
+//   elevator: the original elevator on E (E > an_elevate_threshold)
+// With the SARN models on flat ground its searching is silent but its elevator is not
+// (docs/reflexes.md). In gap mode the crossing reads the peak of A, which has other units than S:
+// the gap parameters would need other values.
+#include <array>
+
+#include "sarnwalk/common/amos2.h"
+#include "sarnwalk/common/params.h"
+#include "sarnwalk/control/reflex_leg.h"
+#include "sarnwalk/control/reflex_manoonpong2013.h"
+#include "sarnwalk/neural/motor_mapping.h"
+
+namespace sarnwalk::control {
+
+struct Dasgupta2015Params {
+  double rc_error_lowpass = 0.95;     // l, weight of the old value in ebar
+  double rc_search_threshold = 0.45;  // |ebar| above it drives A
+  double rc_search_max = 500.0;       // largest A
+  double rc_prev_scale = 100.0;       // A_prev / this scales the offsets (max_scale)
+  double rc_elevate_below = 0.35;     // ebar below it accumulates into E in swing
+
+  template <class V>
+  void Visit(V& v) {
+    v("rc_error_lowpass", rc_error_lowpass,
+      {.lo = 0.0, .hi = 1.0, .hi_open = true, .doc = "dasgupta2015: low-pass factor of the error"});
+    v("rc_search_threshold", rc_search_threshold,
+      {.lo = 0.0, .hi = 2.0, .doc = "dasgupta2015: |low-passed error| that drives searching"});
+    v("rc_search_max", rc_search_max,
+      {.lo = 0.0, .hi = 1e6, .doc = "dasgupta2015: largest searching value A"});
+    v("rc_prev_scale", rc_prev_scale,
+      {.lo = 0.0,
+       .hi = 1e6,
+       .lo_open = true,
+       .doc = "dasgupta2015: the previous step's A is divided by it to scale the offsets"});
+    v("rc_elevate_below", rc_elevate_below,
+      {.lo = -2.0,
+       .hi = 2.0,
+       .doc = "dasgupta2015: low-passed error below it accumulates in swing"});
+  }
+};
+
+class Dasgupta2015Rule {
+ public:
+  struct LegState {
+    double foot_signal = -1;       // f (-1 = contact)
+    double predicted_signal = -1;  // p
+    double error_lp = 0;           // ebar
+    double error_sum = 0;          // I
+    double search_prev = 0;        // A_prev
+  };
+
+  // `original`: the foot filter, mapping and elevator; `mi`: the CPG's MI (the PID gains).
+  Dasgupta2015Rule(const Dasgupta2015Params& p, const Manoonpong2013Params& original,
+                   const SearchLimits& limits, double mi);
+
+  const Dasgupta2015Params& params() const { return p_; }
+  double mi() const { return mi_; }
+  const LegState& leg(Leg leg) const { return legs_[leg]; }
+  void Reset() { legs_ = {}; }
+
+  // at the first tick of a swing, before the shared resets: A_prev = A, I = 0.
+  void StartSwing(Leg leg, const LegReflexState& s) {
+    legs_[leg].search_prev = s.search;
+    legs_[leg].error_sum = 0;
+  }
+  // f, p, ebar, then A (stance) or E (swing).
+  void Accumulate(Leg leg, double rf, double fc, LegReflexState& s);
+  // the original offsets with a = (A_prev / rc_prev_scale) A.
+  void Search(Leg leg, const LegReflexState& s, neural::LegAdaptation& out) const {
+    OriginalSearchOffsets(original_, limits_, leg,
+                          legs_[leg].search_prev / p_.rc_prev_scale * s.search, out);
+  }
+  // the original elevator.
+  void Elevate(Leg leg, LegReflexState& s, neural::LegAdaptation& out) const {
+    OriginalElevator(original_, leg, s, out);
+  }
+
+ private:
+  // A in stance from ebar now and `before`, the tick before.
+  void Pid(LegState& own, double before, LegReflexState& s) const;
+
+  Dasgupta2015Params p_;
+  Manoonpong2013Params original_;
+  SearchLimits limits_;
+  double mi_;
+  double kp_, kid_;  // kp, ki = kd
+  std::array<LegState, kNumLegs> legs_{};
+};
+
+}  // namespace sarnwalk::control

@@ -21,12 +21,15 @@
 // With the SARN models on flat ground its searching is silent but its elevator is not
 // (docs/reflexes.md). In gap mode the crossing reads the peak of A, which has other units than S:
 // the gap parameters would need other values.
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/reflex_leg.h"
 #include "sarnwalk/control/reflex_manoonpong2013.h"
+#include "sarnwalk/forward_model/adaptive_neuron.h"
 #include "sarnwalk/neural/motor_mapping.h"
 
 namespace sarnwalk::control {
@@ -83,7 +86,21 @@ class Dasgupta2015Rule {
     legs_[leg].error_sum = 0;
   }
   // f, p, ebar, then A (stance) or E (swing).
-  void Accumulate(Leg leg, double rf, double fc, LegReflexState& s);
+  void Accumulate(Leg leg, double rf, double fc, LegReflexState& s) {
+    LegState& own = legs_[leg];
+    const double a = original_.an_foot_filter;
+    own.foot_signal = forward_model::LowPassFootSignal(own.foot_signal, fc, a);
+    own.predicted_signal = forward_model::LowPassFootSignal(own.predicted_signal, rf, a);
+    const double e = own.foot_signal - own.predicted_signal;
+    const double before = own.error_lp;
+    own.error_lp = p_.rc_error_lowpass * before + (1.0 - p_.rc_error_lowpass) * e;
+    if (s.swing) {
+      s.elevate = own.error_lp < p_.rc_elevate_below ? s.elevate + std::fabs(own.error_lp) : 0.0;
+    } else {
+      s.elevate = 0;
+      Pid(own, before, s);
+    }
+  }
   // the original offsets with a = (A_prev / rc_prev_scale) A.
   void Search(Leg leg, const LegReflexState& s, neural::LegAdaptation& out) const {
     OriginalSearchOffsets(original_, limits_, leg,
@@ -96,7 +113,16 @@ class Dasgupta2015Rule {
 
  private:
   // A in stance from ebar now and `before`, the tick before.
-  void Pid(LegState& own, double before, LegReflexState& s) const;
+  void Pid(LegState& own, double before, LegReflexState& s) const {
+    const double magnitude = std::fabs(own.error_lp);
+    if (magnitude > p_.rc_search_threshold) {
+      own.error_sum += magnitude;
+      s.search = std::min(kp_ * magnitude + kid_ * own.error_sum + kid_ * (own.error_lp - before),
+                          p_.rc_search_max);
+    } else {
+      s.search = 0;
+    }
+  }
 
   Dasgupta2015Params p_;
   Manoonpong2013Params original_;

@@ -20,6 +20,7 @@
 //                      in its last ticks when the foot hits a face, too late to act in that swing.
 // max_ctr and max_fti cap the two original rules too (the original controller had only the joint
 // range). The measurements behind the defaults: docs/reflexes.md.
+#include <algorithm>
 #include <array>
 
 #include "sarnwalk/common/amos2.h"
@@ -93,11 +94,29 @@ class DeadBandRule {
   // at the first tick of a swing, before the shared resets: E_prev = E.
   void StartSwing(Leg leg, const LegReflexState& s) { legs_[leg].elevate_prev = s.elevate; }
   // S (stance) or E (swing) from s.delta.
-  void Accumulate(Leg leg, double rf, double fc, LegReflexState& s);
+  void Accumulate(Leg /*leg*/, double /*rf*/, double /*fc*/, LegReflexState& s) const {
+    if (s.swing) {
+      s.elevate += std::max(-s.delta - p_.d0, 0.0);
+    } else {
+      s.search += std::max(s.delta - p_.d0, 0.0);
+    }
+  }
   // the searching offsets of a stance leg.
-  void Search(Leg leg, const LegReflexState& s, neural::LegAdaptation& out) const;
+  void Search(Leg leg, const LegReflexState& s, neural::LegAdaptation& out) const {
+    const double a = std::max(s.search - p_.search_threshold, 0.0);
+    SetSearchOffsets({p_.search_ctr_gain, p_.search_fti_gain, p_.hind_gain}, p_.limits(), leg, a,
+                     out);
+  }
   // in swing: s.elevating and the elevation offsets.
-  void Elevate(Leg leg, LegReflexState& s, neural::LegAdaptation& out) const;
+  void Elevate(Leg leg, LegReflexState& s, neural::LegAdaptation& out) const {
+    if (!s.swing) return;
+    s.elevating = s.elevate > p_.elevate_threshold ||
+                  (p_.elevate_memory && legs_[leg].elevate_prev > p_.elevate_threshold);
+    if (s.elevating) {
+      out.ctr_offset_deg[leg] = -p_.elevate_ctr;
+      out.fti_offset_deg[leg] = p_.elevate_fti;
+    }
+  }
 
  private:
   DeadBandParams p_;

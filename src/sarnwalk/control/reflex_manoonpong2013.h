@@ -25,10 +25,12 @@
 // With the filter's lag E passes 0.7 after nearly every lift-off (the foot signal still says
 // "contact" once the model says "swing"), so this elevator acts in most swings on flat ground.
 #include <array>
+#include <cmath>
 
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/reflex_leg.h"
+#include "sarnwalk/forward_model/adaptive_neuron.h"
 #include "sarnwalk/neural/motor_mapping.h"
 
 namespace sarnwalk::control {
@@ -74,12 +76,23 @@ struct Manoonpong2013Params {
 };
 
 // the original controller's searching offsets of stance leg `leg` for drive `a` (above).
-void OriginalSearchOffsets(const Manoonpong2013Params& p, const SearchLimits& limits, Leg leg,
-                           double a, neural::LegAdaptation& out);
+inline void OriginalSearchOffsets(const Manoonpong2013Params& p, const SearchLimits& limits,
+                                  Leg leg, double a, neural::LegAdaptation& out) {
+  SetSearchOffsets({p.an_ctr_gain, p.an_fti_gain, p.an_hind_factor}, limits, leg, a, out);
+}
+
 // the original elevator (above): sets s.elevating and, while E > an_elevate_threshold, the
 // leg's elevator command.
-void OriginalElevator(const Manoonpong2013Params& p, Leg leg, LegReflexState& s,
-                      neural::LegAdaptation& out);
+inline void OriginalElevator(const Manoonpong2013Params& p, Leg leg, LegReflexState& s,
+                             neural::LegAdaptation& out) {
+  s.elevating = s.elevate > p.an_elevate_threshold;
+  if (s.elevating) {
+    out.elevator[leg] = true;
+    out.ctr_offset_deg[leg] = out.fti_offset_deg[leg] = 0.0;
+  }
+  out.elevator_ctr_cmd = p.an_elevator_ctr_cmd;
+  out.elevator_fti_cmd = p.an_elevator_fti_cmd;
+}
 
 class Manoonpong2013Rule {
  public:
@@ -98,7 +111,17 @@ class Manoonpong2013Rule {
   // nothing of the ended step is kept.
   void StartSwing(Leg /*leg*/, const LegReflexState& /*s*/) {}
   // f, then S (stance) and E from e.
-  void Accumulate(Leg leg, double rf, double fc, LegReflexState& s);
+  void Accumulate(Leg leg, double rf, double fc, LegReflexState& s) {
+    double& f = legs_[leg].foot_signal;
+    f = forward_model::LowPassFootSignal(f, fc, p_.an_foot_filter);
+    const double e = 2.0 * rf - (1.0 - f);  // f - o_f
+    if (!s.swing) s.search += std::fabs(e);
+    if (e < 0) {
+      s.elevate += -e;
+    } else if (e > 0) {
+      s.elevate = 0;
+    }
+  }
   // the original offsets with a = S.
   void Search(Leg leg, const LegReflexState& s, neural::LegAdaptation& out) const {
     OriginalSearchOffsets(p_, limits_, leg, s.search, out);

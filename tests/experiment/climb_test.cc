@@ -1,6 +1,6 @@
 // The stairs (5 risers of 0.08 m, goal 0.5 m beyond the last) and the paper's 0.15 m obstacle
 // (Fig. 8), seeds 1..n of the seeded start: with the forward models' elevation reflex, the stance
-// lift and the swing reach after an elevated swing (reflexes.h, own additions) the SARN controller
+// lift and the swing reach after an elevated swing (climbing.h, own additions) the SARN controller
 // gets on top in most trials, the control condition (no forward-model reflexes) in none.
 #include <gtest/gtest.h>
 

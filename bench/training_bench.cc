@@ -1,6 +1,6 @@
 // A full training run of the six SARN forward models (Dasgupta et al. 2015 section 4.1): the
 // 22,500-tick walk in simulation, IP and tau pre-training (20 x 1000 ticks) and online RLS; wall
-// seconds per run (issue target: under 2 minutes on 2 cores). The walk and the learning are also
+// seconds per run (the target: under 2 minutes on 2 cores). The walk and the learning are also
 // reported as counters.
 #include <benchmark/benchmark.h>
 

@@ -23,7 +23,7 @@ const std::vector<BadInput>& Cases() {
       {"bogus", "unknown subcommand 'bogus'; valid subcommands: cpg,"},
       {"run flat --bogus", "valid options of 'run':"},
       {"run nowhere", "unknown course 'nowhere'; valid: flat, gap"},
-      {"run flat --gait hopping", "unknown gait 'hopping'; valid gaits: wave"},
+      {"run flat --gait hopping", "unknown gait 'hopping'; valid: wave"},
       {"run flat --controller walker", "unknown controller 'walker'; valid: open-loop, adaptive"},
       {"run flat --duration 0", "duration must be in (0, 3600] s, got 0"},
       {"run flat --duration nan", "duration must be in (0, 3600] s, got nan"},

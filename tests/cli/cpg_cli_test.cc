@@ -40,7 +40,7 @@ TEST(CpgCli, BadInputNamesTheValueAndExitsTwo) {
 
   r = RunCli("cpg --gait gallop --steps 10");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown gait 'gallop'; valid gaits: wave"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown gait 'gallop'; valid: wave"), std::string::npos) << r.err;
 
   r = RunCli("cpg --gait wave --steps -3");
   EXPECT_EQ(r.exit_code, 2);

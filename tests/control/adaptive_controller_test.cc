@@ -39,8 +39,8 @@ TEST(AdaptiveController, TheAutoRuleIsTheForwardModelsOwnAndTheControlConditionH
   config.reflex.rule = "auto";  // auto gives each kind of model the rule configured for it
   config.reflex.rule_adaptive_neuron = "dasgupta2015";
   EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kDasgupta2015);
-  config.reflex.rule_adaptive_neuron = "auto";
-  EXPECT_THROW(AdaptiveController{config}, UserError);
+  config.reflex.rule_adaptive_neuron = "auto";  // the registry's rule of the kind
+  EXPECT_EQ(AdaptiveController(config).reflex_rule(), ReflexRule::kManoonpong2013);
   config.reflex.rule_adaptive_neuron = "manoonpong2013";
   // without forward models the prediction is the contact: only the dead-band rule makes that
   // zero error, whatever the rule asked for

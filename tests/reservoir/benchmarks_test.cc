@@ -72,7 +72,7 @@ double MeanNarma(int units, int seeds) {
 }
 
 TEST(BenchmarksTest, Narma10Thresholds) {
-  // the thresholds are means over 10 seeds; 5 here to keep the suite fast.
+  // the NARMA-10 thresholds hold for means over 10 seeds; 5 here to keep the suite fast.
   EXPECT_LE(MeanNarma(30, 5), 0.50);
   EXPECT_LE(MeanNarma(100, 5), 0.35);
 }

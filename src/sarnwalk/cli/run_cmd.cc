@@ -14,6 +14,7 @@
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/experiment/recording.h"
 #include "sarnwalk/experiment/trial.h"
+#include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/neural/gaits.h"
@@ -39,7 +40,7 @@ struct RunArgs {
   std::string view = "three-quarter";
   std::string robot = "models/amos2.xml";
   std::string model;
-  std::string forward_model = "sarn";
+  std::string forward_model = std::string(forward_model::kDefaultForwardModel);
   ConfigArgs config;
 };
 
@@ -188,7 +189,8 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
       args->config,
       sub->add_option("--forward-model", args->forward_model,
                       "forward model of the adaptive controller; none = the control condition")
-          ->check(CLI::IsMember({"sarn", "adaptive-neuron", "none"}))
+          ->check(CLI::IsMember(
+              std::vector<std::string_view>(forward_model::kForwardModelOrNoneChoices)))
           ->capture_default_str(),
       "forward_model");
   AddConfigOptions(sub, args->config);

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "sarnwalk/common/names.h"
+
 namespace sarnwalk {
 namespace {
 
@@ -13,12 +15,6 @@ std::string Trim(std::string_view s) {
   size_t e = s.find_last_not_of(" \t");
   if (b == std::string_view::npos) return "";
   return std::string(s.substr(b, e - b + 1));
-}
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out;
 }
 
 }  // namespace

@@ -55,8 +55,8 @@ void AdaptiveController::Reset() {
   adaptation_ = neural::LegAdaptation{};
   rf_.fill(0.0);
   ctr_.fill(-1.0);
-  // the pre-roll (ReflexParams::preroll_ticks): network and models settle, no command is sent
-  for (int t = 0; t < params_.reflex.preroll_ticks; ++t) {
+  // settle phase 2 (SettleParams): network and models settle, no command is sent
+  for (int t = 0; t < params_.settle.network_ticks; ++t) {
     network_.Step(neural::LegAdaptation{});
     for (int i = 0; i < kNumLegs; ++i) {
       ctr_[i] = network_.ctr_premotor(static_cast<Leg>(i));
@@ -73,7 +73,7 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     // range-sensor backbone control (climb mode) still acts, so both conditions share it
     const auto& rf = has_forward_models() ? rf_ : sensors.foot_contact;
     reflexes_.Step({rf, sensors.foot_contact, ctr_, sensors.front_range}, adaptation_);
-    if (ticks_ < params_.warmup_ticks) adaptation_ = neural::LegAdaptation{};
+    if (ticks_ < params_.settle.reflex_off_ticks) adaptation_ = neural::LegAdaptation{};
   }
   // the posture offsets (the body lift) act from the first tick in both conditions
   neural::LegAdaptation applied = adaptation_;

@@ -10,16 +10,16 @@
 // The reflex rule is chosen once, here: ResolveReflexRule (`reflex.rule`, `auto` = the forward
 // models' own) and MakeReflexRule with the MI of the gait (reflexes.h).
 //
-// Reset() first runs the network and the forward models for `reflex.preroll_ticks` ticks without
-// sending a command (own addition: the reservoirs' start transient otherwise gives prediction
-// errors of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The posture
+// Reset() first runs the network and the forward models for `settle.network_ticks` ticks without
+// sending a command (controller.h, SettleParams: the reservoirs' start transient otherwise gives
+// prediction errors of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The posture
 // offsets `reflex.stance_ctr/stance_fti` (the original controller's body lift) are added to every
 // leg's CTr/FTi offsets from the first tick; both act in both conditions, so the control condition
 // still differs only by having no forward-model reflexes.
 //
 // One tick (sensors of the last tick in, commands out):
 //   1. Delta = RF(t-1) - FC(t-1) per leg, with RF(t-1) predicted from the efference copy m_C(t-1)
-//      that produced the motion the sensors report; reflexes update (after `warmup_ticks`);
+//      that produced the motion the sensors report; reflexes update (their offsets act after `settle.reflex_off_ticks`);
 //   2. the network steps with the reflexes' LegAdaptation -> commands and new efference copies;
 //   3. each forward model predicts RF(t) from its new efference copy.
 #include <array>

@@ -18,6 +18,42 @@
 
 namespace sarnwalk::control {
 
+// How a trial starts, in three phases, one after the other (own additions, not in the paper; the
+// reasons and what was measured are in docs/deviations.md):
+//   1. `stand_time`: the robot stands in its standing posture while the physics settles its feet
+//      onto the ground (sim::Simulation::Reset, before the trial's clock starts);
+//   2. `network_ticks`: at the controller's Reset() the locomotion network and the forward models
+//      run without sending a command, so that the CPG is on its cycle and the reservoirs have left
+//      their start transient (prediction MSE > 1 for ~400 ticks, which the reflexes' accumulators
+//      would otherwise take for terrain);
+//   3. `reflex_off_ticks`: the first ticks of walking, in which the accumulators run but the
+//      reflexes' offsets are discarded while the legs go from standing to walking.
+// One section, `settle`, for all three, read by the trial (phase 1) and the controller (2, 3).
+struct SettleParams {
+  double stand_time = 0.5;     // s
+  int network_ticks = 600;     // ticks
+  int reflex_off_ticks = 100;  // ticks
+
+  template <class V>
+  void Visit(V& v) {
+    v("stand_time", stand_time,
+      {.unit = "s",
+       .lo = 0.0,
+       .hi = 10.0,
+       .doc = "standing time on the ground before a trial starts"});
+    v("network_ticks", network_ticks,
+      {.unit = "ticks",
+       .lo = 0,
+       .hi = 100000,
+       .doc = "network and forward-model ticks before the first command"});
+    v("reflex_off_ticks", reflex_off_ticks,
+      {.unit = "ticks",
+       .lo = 0,
+       .hi = 1000000,
+       .doc = "first ticks of walking in which the reflexes do not act"});
+  }
+};
+
 // what every controller is configured with.
 struct ControllerConfig {
   std::string gait = "tetrapod";      // gait of the table in neural/gaits.h (sets the CPG's MI)
@@ -26,7 +62,8 @@ struct ControllerConfig {
   // for the adaptive controller: the trained forward models of the six legs (nullptr = none, the
   // control condition) and its reflex parameters (not in the field list: set by the trial)
   const forward_model::LegModels* forward_models = nullptr;
-  int warmup_ticks = 100;  // ticks before the reflexes act (the reservoirs settle first)
+  SettleParams
+      settle;  // network_ticks and reflex_off_ticks (not in the field list: set by the trial)
   ReflexParams reflex;
   GapParams gap;
   ClimbParams climb;
@@ -48,7 +85,8 @@ class Controller {
   virtual ~Controller() = default;
   // the registry name ("open-loop").
   virtual std::string_view name() const = 0;
-  // back to the initial state (start of a trial).
+  // back to the initial state (start of a trial). A controller is in this state when it is made,
+  // so a trial does not call Reset() on a new one.
   virtual void Reset() = 0;
   // one control tick: sensors of the last tick -> motor commands (valid until the next Step).
   virtual const MotorCommand& Step(const SensorFrame& sensors) = 0;

@@ -1,5 +1,6 @@
 // The controller list, looked up by name: one line per controller.
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/names.h"
 #include "sarnwalk/control/adaptive_controller.h"
 #include "sarnwalk/control/controller.h"
 #include "sarnwalk/control/open_loop_controller.h"
@@ -23,17 +24,10 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
   return kControllers;
 }
 
-std::string ControllerNames() {
-  std::string s;
-  for (const auto& c : ControllerRegistry()) s += (s.empty() ? "" : ", ") + std::string(c.name);
-  return s;
-}
+std::string ControllerNames() { return JoinNames(ControllerRegistry()); }
 
 std::unique_ptr<Controller> MakeController(std::string_view name, const ControllerConfig& config) {
-  for (const auto& c : ControllerRegistry()) {
-    if (c.name == name) return c.make(config);
-  }
-  throw UserError("unknown controller '" + std::string(name) + "'; valid: " + ControllerNames());
+  return FindByName(ControllerRegistry(), name, "controller").make(config);
 }
 
 }  // namespace sarnwalk::control

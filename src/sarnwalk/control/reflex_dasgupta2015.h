@@ -6,7 +6,7 @@
 //
 //   f(t) as in manoonpong2013;  p(t) = a (1 - 2 RF(t)) + (1 - a) p(t-1): the prediction through
 //     the same low-pass (the authors' network learned f itself; the SARN models predict the
-//     contact, eq. 8, so the filter is applied to the prediction);  e = f - p = 2 LP(Delta)
+//     contact, eq. 7, so the filter is applied to the prediction);  e = f - p = 2 LP(Delta)
 //   ebar(t) = l ebar(t-1) + (1 - l) e(t),  l = rc_error_lowpass = 0.95
 //   stance, |ebar| > rc_search_threshold = 0.45:  I += |ebar|,
 //     A = min(kp |ebar| + ki I + kd (ebar(t) - ebar(t-1)), rc_search_max = 500),

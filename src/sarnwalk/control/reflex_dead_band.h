@@ -1,6 +1,6 @@
 #pragma once
 // The dead-band rule (`reflex.rule = dead-band`, what `auto` gives the SARN models): the paper's
-// searching and elevation neurons (Dasgupta et al. 2015 section 4.2, eq. 8) fed by the raw contact
+// searching and elevation neurons (Dasgupta et al. 2015 section 4.2, eq. 7) fed by the raw contact
 // through a dead band, with thresholds before they act. Silent on flat ground, unlike the two
 // original rules (the flat-walking behaviour test). Shared pieces: reflex_leg.h.
 //
@@ -32,7 +32,7 @@ namespace sarnwalk::control {
 
 struct DeadBandParams {
   double d0 = 0.5;  // dead band, error below it does not accumulate (key dead_band)
-  // searching gains and limits; the rough course has stronger ones (experiment/trial.h)
+  // searching gains and limits; the rough course has stronger ones (its defaults, sim/course_registry.cc)
   double search_ctr_gain = 1.0;    // g_ctr, deg per unit of a
   double search_fti_gain = 1.0;    // g_fti, deg per unit of a
   double search_ctr_max = 30.0;    // max_ctr, deg (every rule)

@@ -6,7 +6,7 @@
 //
 // Per leg and tick, with the forward model's expected contact RF and the real contact FC (both in
 // [0, 1], 1 = ground contact) of the tick the CTr efference copy m_C belongs to:
-//   Delta(t) = RF(t) - FC(t)                                               (eq. 8)
+//   Delta(t) = RF(t) - FC(t)                                               (eq. 7)
 //   phase: stance while m_C = -1, swing otherwise (one test for every rule; the original
 //          controllers reset at m_C > -0.7 or on a falling CTr signal)
 //   first tick of a swing: S_peak_prev = S_peak (the largest S of the stance that ended),
@@ -36,7 +36,7 @@ struct ReflexInput {
 // the accumulators of one leg that every rule keeps (a rule's own state is in its unit).
 struct LegReflexState {
   bool swing = false;           // phase of the last tick
-  double delta = 0;             // Delta(t), eq. 8
+  double delta = 0;             // Delta(t), eq. 7
   double search = 0;            // S(t), the searching neuron (dasgupta2015: its value A)
   double elevate = 0;           // E(t), the elevation neuron
   double search_peak = 0;       // S_peak, the largest S of the current stance

@@ -4,29 +4,29 @@
 #include <stdexcept>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/names.h"
+#include "sarnwalk/forward_model/registry.h"
 
 namespace sarnwalk::control {
 
 BackboneMode ParseBackboneMode(std::string_view name) {
-  for (size_t i = 0; i < kBackboneModeNames.size(); ++i) {
-    if (kBackboneModeNames[i] == name) return static_cast<BackboneMode>(i);
-  }
-  throw UserError("unknown backbone mode '" + std::string(name) + "'; valid: none, gap, climb");
+  return static_cast<BackboneMode>(IndexOfName(kBackboneModeNames, name, "backbone mode"));
 }
 
 ReflexRule ParseReflexRule(std::string_view name) {
-  for (size_t i = 0; i < kReflexRuleNames.size(); ++i) {
-    if (kReflexRuleNames[i] == name) return static_cast<ReflexRule>(i);
-  }
-  throw UserError("unknown reflex rule '" + std::string(name) +
-                  "'; valid: auto, dead-band, manoonpong2013, dasgupta2015");
+  return static_cast<ReflexRule>(IndexOfName(kReflexRuleNames, name, "reflex rule"));
 }
 
 ReflexRule ResolveReflexRule(const ReflexParams& p, std::string_view model_kind) {
   const ReflexRule rule = ParseReflexRule(p.rule);  // checked in the control condition too
   if (model_kind.empty()) return ReflexRule::kDeadBand;
   if (rule != ReflexRule::kAuto) return rule;
-  return ParseReflexRule(model_kind == "adaptive-neuron" ? p.rule_adaptive_neuron : p.rule_sarn);
+  const std::string& per_kind = model_kind == forward_model::AdaptiveNeuronModel::kName
+                                    ? p.rule_adaptive_neuron
+                                    : p.rule_sarn;
+  const ReflexRule chosen = ParseReflexRule(per_kind);
+  if (chosen != ReflexRule::kAuto) return chosen;
+  return ParseReflexRule(forward_model::FindForwardModel(model_kind).reflex_rule);
 }
 
 ReflexRuleUnit MakeReflexRule(ReflexRule rule, const ReflexParams& p, double mi) {

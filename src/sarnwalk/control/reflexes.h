@@ -1,8 +1,8 @@
 #pragma once
 // Searching, elevation and backbone-joint control driven by the forward models' prediction error
-// (Dasgupta et al. 2015 section 4.2, eq. 8, Figs. 6-8): one tick of the units below.
+// (Dasgupta et al. 2015 section 4.2, eq. 7, Figs. 6-8): one tick of the units below.
 //
-//   reflex_leg.h             Delta = RF - FC (eq. 8), the phase test, S and E with their resets
+//   reflex_leg.h             Delta = RF - FC (eq. 7), the phase test, S and E with their resets
 //   reflex_dead_band.h       the dead-band rule (the SARN models' default)
 //   reflex_manoonpong2013.h  the manoonpong2013 rule (the adaptive-neuron models' default) and the
 //                            original controller's offset mapping and elevator
@@ -49,8 +49,11 @@ inline constexpr std::array<std::string_view, 4> kReflexRuleNames = {
 // the `reflex` section: the rule and every rule's parameters under one flat list of keys.
 struct ReflexParams {
   std::string rule = "auto";  // auto, dead-band, manoonpong2013, dasgupta2015 (ResolveReflexRule)
-  std::string rule_sarn = "dead-band";                  // the rule `auto` gives the SARN models
-  std::string rule_adaptive_neuron = "manoonpong2013";  // ... and the adaptive-neuron models
+  // per-kind overrides of the rule `auto` gives each kind of forward model (for comparisons that
+  // change one arm only); auto = the kind's own rule in the forward-model registry
+  // (forward_model/registry.h: dead-band for sarn, manoonpong2013 for adaptive-neuron)
+  std::string rule_sarn = "auto";
+  std::string rule_adaptive_neuron = "auto";
   DeadBandParams dead_band;   // dead_band ... elevate_memory (the caps serve every rule)
   ClimbLegParams climb_legs;  // elevate_stance_ctr, elevate_tc, elevate_tc_middle
   // posture (the original controller's body lift, applied by the adaptive controller in both
@@ -58,15 +61,10 @@ struct ReflexParams {
   // leg's CTr and FTi range, + = leg down / tibia extended, like the searching offsets.
   double stance_ctr = 0.0;  // deg
   double stance_fti = 0.0;  // deg
-  // own addition (not in the paper): the locomotion network and the forward models run this many
-  // ticks at Reset() before the first command (the robot stands while its CPG and reservoirs
-  // settle), in both conditions; without it the reservoirs' start transient (prediction MSE > 1
-  // for ~400 ticks) fills the accumulators on flat ground.
-  int preroll_ticks = 600;              // ticks
   Manoonpong2013Params manoonpong2013;  // an_* (dasgupta2015 uses them too)
   Dasgupta2015Params dasgupta2015;      // rc_*
   // backbone mode: none, gap, climb; not a configuration key of its own: a trial sets it from its
-  // `backbone` parameter (auto = the course's default, experiment/trial.h)
+  // `backbone` parameter (auto = the course's default, sim/course_registry.cc)
   std::string backbone = "none";
 
   template <class V>
@@ -76,11 +74,12 @@ struct ReflexParams {
               "rule_sarn or rule_adaptive_neuron)",
        .choices = {"auto", "dead-band", "manoonpong2013", "dasgupta2015"}});
     v("rule_sarn", rule_sarn,
-      {.doc = "the rule of the SARN models under rule = auto",
-       .choices = {"dead-band", "manoonpong2013", "dasgupta2015"}});
+      {.doc = "the rule of the SARN models under rule = auto (auto: the registry's, dead-band)",
+       .choices = {"auto", "dead-band", "manoonpong2013", "dasgupta2015"}});
     v("rule_adaptive_neuron", rule_adaptive_neuron,
-      {.doc = "the rule of the adaptive-neuron models under rule = auto",
-       .choices = {"dead-band", "manoonpong2013", "dasgupta2015"}});
+      {.doc = "the rule of the adaptive-neuron models under rule = auto (auto: the registry's, "
+              "manoonpong2013)",
+       .choices = {"auto", "dead-band", "manoonpong2013", "dasgupta2015"}});
     dead_band.Visit(v);
     climb_legs.Visit(v);
     v("stance_ctr", stance_ctr,
@@ -88,11 +87,6 @@ struct ReflexParams {
        .lo = -30.0,
        .hi = 45.0,
        .doc = "constant CTr offset of every leg (+ = down, lift_body_up)"});
-    v("preroll_ticks", preroll_ticks,
-      {.unit = "ticks",
-       .lo = 0,
-       .hi = 100000,
-       .doc = "network and forward-model ticks before the first command"});
     v("stance_fti", stance_fti,
       {.unit = "deg",
        .lo = -30.0,
@@ -110,7 +104,7 @@ ReflexRule ParseReflexRule(std::string_view name);
 
 // the rule a controller uses (never kAuto): `rule`, or under `auto` the rule configured for the
 // kind of its forward models (`rule_adaptive_neuron` for "adaptive-neuron", `rule_sarn` for any
-// other). Without forward models (`model_kind` empty) the dead-band rule whatever `rule` says: the
+// other; `auto` there: the kind's own rule in the forward-model registry). Without forward models (`model_kind` empty) the dead-band rule whatever `rule` says: the
 // prediction is then the contact itself, which only that rule turns into zero error. Throws
 // UserError for an unknown rule name.
 ReflexRule ResolveReflexRule(const ReflexParams& p, std::string_view model_kind);

@@ -5,7 +5,9 @@
 #include <map>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/names.h"
 #include "sarnwalk/experiment/provenance.h"
+#include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/config.h"
 
 namespace sarnwalk::experiment {
@@ -42,14 +44,16 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
                             {"flat", "flat", {}, 60}};
   std::vector<SweepTrial> out;
   for (const auto& run : runs) {
-    for (const char* fm : {"sarn", "none"}) {
+    for (std::string_view kind :
+         {forward_model::kDefaultForwardModel, forward_model::kNoForwardModel}) {
+      const std::string fm(kind);
       for (int seed = 1; seed <= e.trials; ++seed) {
         SweepTrial t;
         t.id = std::string(run.label) + "_" + fm + "_" + std::to_string(seed);
         t.labels = {{"course", run.label}, {"forward_model", fm}};
         std::vector<std::string> course_params = WithCourseParams(run.params, e);
         t.params = AdaptiveTrial(run.course, fm, seed, run.duration, e);
-        if (std::string_view(fm) != "none") t.params.models = models(fm);
+        if (kind != forward_model::kNoForwardModel) t.params.models = models(fm);
         t.params.course_params = std::move(course_params);
         out.push_back(std::move(t));
       }
@@ -60,7 +64,8 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
 
 std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvider& models) {
   std::vector<SweepTrial> out;
-  for (const char* fm : {"sarn", "adaptive-neuron"}) {
+  for (const auto& kind : forward_model::ForwardModelRegistry()) {
+    const std::string fm(kind.name);
     for (const char* elasticity : {"1", "5", "10"}) {
       for (int seed = 1; seed <= e.trials; ++seed) {
         SweepTrial t;
@@ -183,17 +188,10 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
   return kExperiments;
 }
 
-std::string ExperimentNames() {
-  std::string s;
-  for (const auto& e : ExperimentRegistry()) s += (s.empty() ? "" : ", ") + std::string(e.name);
-  return s;
-}
+std::string ExperimentNames() { return JoinNames(ExperimentRegistry()); }
 
 const ExperimentEntry& FindExperiment(std::string_view name) {
-  for (const auto& e : ExperimentRegistry()) {
-    if (e.name == name) return e;
-  }
-  throw UserError("unknown experiment '" + std::string(name) + "'; valid: " + ExperimentNames());
+  return FindByName(ExperimentRegistry(), name, "experiment");
 }
 
 ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,

@@ -70,11 +70,6 @@ class TrialRun {
   TrialResult Finish();
 
  private:
-  // the controller and the simulation at the start of the trial; the first sensor frame.
-  static SensorFrame Start(control::Controller& controller, sim::Simulation& sim) {
-    controller.Reset();
-    return sim.Reset();
-  }
   void Record(const MotorCommand& command);
 
   const TrialParams& p_;
@@ -99,7 +94,7 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
       // the goal (exit square, goal line) stays the course's; only the robot's start pose moves
       sim_(robot_xml, PlaceStart(world_, p_), p_.sim),
       max_ticks_(std::lround(p_.duration / p_.sim.control_period)),
-      frame_(Start(*controller_, sim_)),
+      frame_(sim_.Reset()),  // a new controller is already reset (control/controller.h)
       metrics_(frame_),
       fall_(p_.fall_tilt_deg, p_.fall_drop, frame_.body_position[2], world_.drop_allowance) {
   r_.goal_x_m = world_.goal_x;
@@ -188,7 +183,8 @@ ResolvedTrial ResolveTrial(const TrialParams& params) {
   control::ControllerConfig& c = t.controller;
   c.gait = params.gait.empty() ? std::string(defaults.gait) : params.gait;
   c.control_period = params.sim.control_period;
-  c.warmup_ticks = params.warmup_ticks;
+  c.settle = params.settle;
+  t.params.sim.settle_time = params.settle.stand_time;  // settle phase 1, in the simulation
   c.reflex = params.reflex;
   c.reflex.backbone = params.backbone == "auto" ? std::string(defaults.backbone) : params.backbone;
   c.gap = params.gap;

@@ -31,6 +31,7 @@
 #include "sarnwalk/control/reflexes.h"
 #include "sarnwalk/experiment/trial_result.h"
 #include "sarnwalk/forward_model/forward_model.h"
+#include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/sim/course.h"
 #include "sarnwalk/sim/simulation.h"
 
@@ -51,9 +52,10 @@ struct TrialParams {
   double fall_drop = 0.07;                 // m, body drop below its start height that is a fall
   sim::SimParams sim;                      // physics timing
   // the adaptive controller (control/adaptive_controller.h)
-  std::string forward_model = "sarn";  // sarn, adaptive-neuron or none (the control condition)
+  // a kind of forward_model/registry.h, or none (the control condition)
+  std::string forward_model = std::string(forward_model::kDefaultForwardModel);
   std::string backbone = "auto";       // auto (the course's default), none, gap, climb
-  int warmup_ticks = 100;              // ticks before the reflexes act
+  control::SettleParams settle;        // how the trial starts (control/controller.h)
   control::ReflexParams reflex;
   control::GapParams gap;
   control::ClimbParams climb;
@@ -94,12 +96,11 @@ struct TrialParams {
     v.Section("sim", sim);
     v("forward_model", forward_model,
       {.doc = "forward model of the adaptive controller",
-       .choices = {"sarn", "adaptive-neuron", "none"}});
+       .choices = forward_model::kForwardModelOrNoneChoices});
     v("backbone", backbone,
       {.doc = "backbone control of the adaptive controller",
        .choices = {"auto", "none", "gap", "climb"}});
-    v("warmup_ticks", warmup_ticks,
-      {.unit = "ticks", .lo = 0, .hi = 1000000, .doc = "ticks before the reflexes act"});
+    v.Section("settle", settle);
     v.Section("reflex", reflex);
     v.Section("gap", gap);
     v.Section("climb", climb);

@@ -2,7 +2,7 @@
 // Forward models of a leg (Dasgupta et al. 2015 section 3; Manoonpong et al. 2013): each maps the
 // efference copy of its leg's CTr premotor signal m_C (neural/locomotion_network.h, [-1, 1]) to the
 // foot contact it expects. The controller compares that expectation with the real foot contact
-// (paper eq. 8: Delta = RF - FC) and adapts the leg.
+// (paper eq. 7: Delta = RF - FC) and adapts the leg.
 //
 // Conventions shared by every model:
 //   - prediction and actual contact in [0, 1], 1 = ground contact (SensorFrame::foot_contact);

@@ -2,6 +2,7 @@
 #include "sarnwalk/forward_model/registry.h"
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/names.h"
 
 namespace sarnwalk::forward_model {
 
@@ -16,18 +17,10 @@ std::unique_ptr<ForwardModel> MakeAdaptiveNeuronModel(const ForwardModelParams& 
 std::span<const ForwardModelEntry> ForwardModelRegistry() { return kForwardModels; }
 
 const ForwardModelEntry& FindForwardModel(std::string_view name) {
-  for (const auto& e : ForwardModelRegistry()) {
-    if (e.name == name) return e;
-  }
-  throw UserError("unknown forward model '" + std::string(name) +
-                  "'; valid: " + ForwardModelNames());
+  return FindByName(ForwardModelRegistry(), name, "forward model");
 }
 
-std::string ForwardModelNames() {
-  std::string s;
-  for (const auto& e : ForwardModelRegistry()) s += (s.empty() ? "" : ", ") + std::string(e.name);
-  return s;
-}
+std::string ForwardModelNames() { return JoinNames(ForwardModelRegistry()); }
 
 std::vector<std::string> ForwardModelNameList() {
   std::vector<std::string> names;

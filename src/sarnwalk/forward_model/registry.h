@@ -57,6 +57,8 @@ inline constexpr std::array<ForwardModelEntry, 2> kForwardModels = {{
 
 // the kind trained and used when none is named.
 inline constexpr std::string_view kDefaultForwardModel = kForwardModels[0].name;
+// the name that stands for no forward model: the control condition of the adaptive controller.
+inline constexpr std::string_view kNoForwardModel = "none";
 
 namespace detail {
 template <class Indexes>
@@ -64,12 +66,18 @@ struct ForwardModelChoices;
 template <size_t... I>
 struct ForwardModelChoices<std::index_sequence<I...>> {
   static constexpr std::initializer_list<std::string_view> kNames = {kForwardModels[I].name...};
+  static constexpr std::initializer_list<std::string_view> kNamesAndNone = {
+      kForwardModels[I].name..., kNoForwardModel};
 };
 }  // namespace detail
 
 // the names of kForwardModels, as the choices of a parameter (common/params.h Spec::choices).
 inline constexpr std::initializer_list<std::string_view> kForwardModelChoices =
     detail::ForwardModelChoices<std::make_index_sequence<kForwardModels.size()>>::kNames;
+
+// the names of kForwardModels and kNoForwardModel (a trial's forward_model).
+inline constexpr std::initializer_list<std::string_view> kForwardModelOrNoneChoices =
+    detail::ForwardModelChoices<std::make_index_sequence<kForwardModels.size()>>::kNamesAndNone;
 
 // kForwardModels.
 std::span<const ForwardModelEntry> ForwardModelRegistry();

@@ -1,7 +1,7 @@
 #pragma once
 // The reservoir forward model of a leg (Dasgupta et al. 2015 section 3, Fig. 2b): a SARN with one
 // input (the CTr efference copy m_C), N = 30 neurons and three linear readouts z1..z3, one per gait
-// (reservoir/sarn.h, eq. 1-7).
+// (reservoir/sarn.h, eq. 1-6).
 //
 //   Prepare(): intrinsic plasticity and time-constant adaptation on the recorded efference copy
 //              (20 epochs of 1000-step windows, reservoir/pretraining.h), then a, b, tau frozen;

@@ -1,5 +1,6 @@
 // The course list: one entry per course, with the defaults a trial on it takes.
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/names.h"
 #include "sarnwalk/sim/course.h"
 
 namespace sarnwalk::sim {
@@ -35,17 +36,10 @@ const std::vector<CourseEntry>& CourseRegistry() {
   return kCourses;
 }
 
-std::string CourseNames() {
-  std::string s;
-  for (const auto& c : CourseRegistry()) s += (s.empty() ? "" : ", ") + std::string(c.name);
-  return s;
-}
+std::string CourseNames() { return JoinNames(CourseRegistry()); }
 
 const CourseEntry& FindCourse(std::string_view name) {
-  for (const auto& c : CourseRegistry()) {
-    if (c.name == name) return c;
-  }
-  throw UserError("unknown course '" + std::string(name) + "'; valid: " + CourseNames());
+  return FindByName(CourseRegistry(), name, "course");
 }
 
 std::unique_ptr<Course> MakeCourse(std::string_view name) { return FindCourse(name).make(); }

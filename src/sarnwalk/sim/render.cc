@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 #include <fcntl.h>
+#include <lodepng.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,9 +14,8 @@
 #include <fstream>
 #include <mutex>
 
-#include <lodepng.h>
-
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/io/files.h"
 
 namespace sarnwalk::sim {
 namespace {
@@ -68,8 +68,8 @@ Renderer::Renderer(const mjModel* model, int width, int height, const RenderOpti
       height > model->vis.global.offheight) {
     throw UserError("rendering: image size must be within the model's offscreen buffer " +
                     std::to_string(model->vis.global.offwidth) + "x" +
-                    std::to_string(model->vis.global.offheight) + ", got " +
-                    std::to_string(width) + "x" + std::to_string(height));
+                    std::to_string(model->vis.global.offheight) + ", got " + std::to_string(width) +
+                    "x" + std::to_string(height));
   }
   impl_ = std::make_unique<Impl>(model, width, height);
   mjv_makeScene(model, &impl_->scene, 4000);
@@ -125,22 +125,8 @@ void WritePng(const std::filesystem::path& path, const std::vector<std::uint8_t>
   std::vector<unsigned char> png;
   const unsigned error = lodepng::encode(png, rgb.data(), width, height, LCT_RGB, 8);
   if (error != 0) throw UserError(std::string("PNG encoding failed: ") + lodepng_error_text(error));
-  std::error_code ec;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  const std::filesystem::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    if (!out) {
-      std::filesystem::remove(temp, ec);
-      throw UserError("cannot write " + path.string());
-    }
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw UserError("cannot write " + path.string());
-  }
+  io::WriteFileAtomic(path,
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int height, double fps)
@@ -160,9 +146,10 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width, int heigh
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", fps);
   const std::string temp = temp_path_.string();
-  std::vector<const char*> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo",
-                                   "-pix_fmt", "rgb24", "-s", size.c_str(), "-r", rate, "-i", "-",
-                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4",
+  std::vector<const char*> args = {"ffmpeg",     "-y",       "-loglevel", "error", "-f",
+                                   "rawvideo",   "-pix_fmt", "rgb24",     "-s",    size.c_str(),
+                                   "-r",         rate,       "-i",        "-",     "-c:v",
+                                   "libx264",    "-pix_fmt", "yuv420p",   "-f",    "mp4",
                                    temp.c_str(), nullptr};
   const pid_t pid = fork();
   if (pid < 0) {

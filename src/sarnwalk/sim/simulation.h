@@ -41,7 +41,9 @@ struct SimParams {
   double control_period = 0.0372;  // s per control tick (the controller's update period)
   int substeps = 8;                // physics steps per control tick (timestep = period / substeps)
   double contact_full_load = 1.0 / 6.0;  // fraction of the robot's weight that reads foot_contact 1
-  double settle_time = 0.5;        // s of standing before the trial starts (Reset)
+  // s of standing before the trial starts (Reset); not a key of its own: a trial sets it from
+  // `settle.stand_time` (control/controller.h SettleParams)
+  double settle_time = 0.5;
   double max_velocity = 200.0;     // m/s or rad/s: any |qvel| above it is a blow-up
 
   template <class V>
@@ -51,8 +53,6 @@ struct SimParams {
     v("substeps", substeps, {.unit = "", .lo = 1, .hi = 200, .doc = "physics steps per control tick"});
     v("contact_full_load", contact_full_load,
       {.unit = "", .lo = 0.0, .hi = 1.0, .lo_open = true, .doc = "share of the robot weight read as contact 1"});
-    v("settle_time", settle_time, {.unit = "s", .lo = 0.0, .hi = 10.0,
-                                   .doc = "standing time before a trial starts"});
     v("max_velocity", max_velocity, {.unit = "m/s|rad/s", .lo = 1.0, .hi = 1e6,
                                      .doc = "joint or body speed treated as a blow-up"});
   }

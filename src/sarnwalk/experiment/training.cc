@@ -83,25 +83,15 @@ TrainingResult TrainForwardModels(const TrainingParams& params, const std::strin
   return result;
 }
 
-TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,
-                             const TrainingProgress& progress) {
-  TrainingParams p = params;
-  ValidateTraining(p);
-  TrainingResult result;
-  if (walk.status != "ok") {
-    result.status = walk.status;
-    result.reason = walk.reason;
-    return result;
-  }
+namespace {
+
+// the six models of the kind of `p`, made and pre-trained (the kind's unsupervised stage, e.g. IP
+// and time-constant adaptation) on their leg's recorded efference copy.
+void MakeAndPrepare(const TrainingParams& p, const WalkRecord& walk, TrainingResult& result,
+                    const TrainingProgress& progress) {
   const long total = static_cast<long>(walk.ctr.size());
-  const long needed = static_cast<long>(p.gait_block) * forward_model::kNumGaitSlots * p.cycles;
-  if (total != needed) {
-    throw UserError("the recorded walk has " + std::to_string(total) +
-                    " ticks, the protocol needs " + std::to_string(needed));
-  }
   const auto& kind = forward_model::FindForwardModel(p.forward_model);
   for (int l = 0; l < kNumLegs; ++l) result.models[l] = kind.make(p.models, l);
-  const auto t0 = std::chrono::steady_clock::now();
   for (int l = 0; l < kNumLegs; ++l) {
     Eigen::VectorXd series(total);
     for (long t = 0; t < total; ++t) series[t] = walk.ctr[t][l];
@@ -109,12 +99,24 @@ TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& wal
     result.models[l]->ResetState();
     if (progress) progress("pretrain", l + 1, kNumLegs);
   }
+}
 
-  auto& table = result.series;
-  table.columns = {"tick", "gait"};
+// tick, gait, then per leg: efference copy, contact, prediction, error, weight norm.
+std::vector<std::string> TrainingColumns() {
+  std::vector<std::string> columns = {"tick", "gait"};
   for (const char* what : {"ctr_", "fc_", "rf_", "err_", "wnorm_"}) {
-    for (auto leg : kLegNames) table.columns.push_back(what + std::string(leg));
+    for (auto leg : kLegNames) columns.push_back(what + std::string(leg));
   }
+  return columns;
+}
+
+// the online (supervised) learning over the walk: each gait block trains its slot and stores it at
+// the end; the last cycle's evaluation windows give the MSE and the weight change per slot.
+void LearnOnline(const TrainingParams& p, const WalkRecord& walk, TrainingResult& result,
+                 const TrainingProgress& progress) {
+  const long total = static_cast<long>(walk.ctr.size());
+  auto& table = result.series;
+  table.columns = TrainingColumns();
   table.rows.reserve(total);
   // weight norms at the start of each block's evaluation window
   std::array<double, kNumLegs> norm_at_eval{};
@@ -135,11 +137,8 @@ TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& wal
       const double rf = m.Train(walk.ctr[t][l], walk.fc[t][l]);
       const double err = rf - walk.fc[t][l];
       if (eval) sq[l][slot] += err * err;
-      row[2 + l] = walk.ctr[t][l];
-      row[2 + kNumLegs + l] = walk.fc[t][l];
-      row[2 + 2 * kNumLegs + l] = rf;
-      row[2 + 3 * kNumLegs + l] = err;
-      row[2 + 4 * kNumLegs + l] = m.WeightNorm(slot);
+      for (int k = 0; const double v : {walk.ctr[t][l], walk.fc[t][l], rf, err, m.WeightNorm(slot)})
+        row[2 + (k++) * kNumLegs + l] = v;
       if (in_block == p.gait_block - 1) {
         m.StoreGait();
         if (t >= last_cycle_start) {
@@ -160,6 +159,29 @@ TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& wal
       result.mse[l][g] = sq[l][g] / p.eval_ticks;
     result.models[l]->ResetState();
   }
+}
+
+}  // namespace
+
+TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,
+                             const TrainingProgress& progress) {
+  TrainingParams p = params;
+  ValidateTraining(p);
+  TrainingResult result;
+  if (walk.status != "ok") {
+    result.status = walk.status;
+    result.reason = walk.reason;
+    return result;
+  }
+  const long total = static_cast<long>(walk.ctr.size());
+  const long needed = static_cast<long>(p.gait_block) * forward_model::kNumGaitSlots * p.cycles;
+  if (total != needed) {
+    throw UserError("the recorded walk has " + std::to_string(total) +
+                    " ticks, the protocol needs " + std::to_string(needed));
+  }
+  const auto t0 = std::chrono::steady_clock::now();  // pre-training and learning
+  MakeAndPrepare(p, walk, result, progress);
+  LearnOnline(p, walk, result, progress);
   if (progress) progress("learn", total, total);
   result.train_wall_s = Seconds(t0);
   return result;

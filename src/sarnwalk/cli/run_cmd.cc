@@ -1,5 +1,6 @@
 // `sarnwalk run COURSE`: one trial of a controller on a course; prints the summary, optionally
-// writes the time series and summary into a folder, a video and snapshots.
+// writes the time series, its column dictionary and the summary into a folder, a video and
+// snapshots.
 #include <unistd.h>
 
 #include <cstdio>
@@ -116,11 +117,13 @@ void Run(const RunArgs& args, Context& ctx) {
     for (const auto& cp : p.course_params) rerun += " --param " + cp;
     experiment::TrialParams effective = p;
     io::WriteFileAtomic(dir / "series.csv", result.series.ToCsv());
+    io::WriteFileAtomic(dir / "columns.csv", experiment::DictionaryCsv(result.series_dictionary));
     io::WriteFileAtomic(dir / "summary.json", summary);
     io::WriteFileAtomic(dir / "params.toml", "# every trial parameter of this run; the same run: " +
                                                  rerun + "\n" + io::ToToml(Flatten(effective)));
-    std::cerr << "wrote " << (dir / "series.csv").string() << ", "
-              << (dir / "summary.json").string() << ", " << (dir / "params.toml").string() << "\n";
+    std::cerr << "wrote " << (dir / "series.csv").string() << ", " << (dir / "columns.csv").string()
+              << ", " << (dir / "summary.json").string() << ", " << (dir / "params.toml").string()
+              << "\n";
   }
   Emit(args.format == "json" ? summary : SummaryText(summary), "");
   ctx.exit_code = result.status == "ok" ? kExitDone : kExitUnstable;
@@ -162,7 +165,9 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
                 ->capture_default_str(),
             "seed");
   sub->add_option("--out", args->out,
-                  "folder for series.csv (sensors and motor commands per tick) and summary.json");
+                  "folder for series.csv (per tick: sensors, motor commands and every signal of "
+                  "the controller), columns.csv (each column's unit and meaning), summary.json "
+                  "and params.toml");
   sub->add_option("--format", args->format, "summary format on standard output")
       ->check(CLI::IsMember({"json", "text"}))
       ->capture_default_str();

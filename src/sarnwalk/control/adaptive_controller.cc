@@ -1,5 +1,7 @@
 #include "sarnwalk/control/adaptive_controller.h"
 
+#include <array>
+
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/neural/gaits.h"
 
@@ -13,6 +15,118 @@ neural::LocomotionParams NetworkParams(const ControllerConfig& config) {
   p.control_period = config.control_period;
   return p;
 }
+
+using C = AdaptiveController;
+
+double Flag(bool b) { return b ? 1.0 : 0.0; }
+
+// the forward models' and the reflexes' signals (after the network's).
+constexpr Signal<C> kAdaptiveSignals[] = {
+    {.name = "rf",
+     .meaning = "expected foot contact the reflexes compared in this tick: the forward model's "
+                "prediction from the previous tick's efference copy (FC itself without forward "
+                "models; 0 in the first tick)",
+     .symbol = "RF",
+     .read = [](const C& c, int leg) { return c.reflex_input().rf[leg]; },
+     .index_names = kPerLeg},
+    {.name = "fc",
+     .meaning = "foot contact the reflexes compared in this tick: the previous row's contact "
+                "(0 in the first tick)",
+     .symbol = "FC",
+     .read = [](const C& c, int leg) { return c.reflex_input().fc[leg]; },
+     .index_names = kPerLeg},
+    {.name = "delta",
+     .meaning = "instantaneous prediction error, RF - FC",
+     .symbol = "Delta",
+     .read = [](const C& c, int leg) { return c.reflex_state().legs[leg].delta; },
+     .index_names = kPerLeg},
+    {.name = "prediction",
+     .meaning = "the forward model's prediction from this tick's efference copy m_C (compared in "
+                "the next tick; 0 without forward models)",
+     .symbol = "RF",
+     .read = [](const C& c, int leg) { return c.prediction()[leg]; },
+     .index_names = kPerLeg},
+    {.name = "swing",
+     .meaning = "phase the reflexes saw: 1 = swing, 0 = stance (m_C = -1)",
+     .symbol = "",
+     .read = [](const C& c, int leg) { return Flag(c.reflex_state().legs[leg].swing); },
+     .index_names = kPerLeg},
+    {.name = "search",
+     .meaning = "searching accumulator (dasgupta2015 rule: its value A)",
+     .symbol = "S",
+     .read = [](const C& c, int leg) { return c.reflex_state().legs[leg].search; },
+     .index_names = kPerLeg},
+    {.name = "elevate",
+     .meaning = "elevation accumulator",
+     .symbol = "E",
+     .read = [](const C& c, int leg) { return c.reflex_state().legs[leg].elevate; },
+     .index_names = kPerLeg},
+    {.name = "search_peak",
+     .meaning = "largest S of the current stance",
+     .symbol = "S_peak",
+     .read = [](const C& c, int leg) { return c.reflex_state().legs[leg].search_peak; },
+     .index_names = kPerLeg},
+    {.name = "search_peak_prev",
+     .meaning = "largest S of the previous stance",
+     .symbol = "S_peak_prev",
+     .read = [](const C& c, int leg) { return c.reflex_state().legs[leg].search_peak_prev; },
+     .index_names = kPerLeg},
+    {.name = "elevating",
+     .meaning = "1 = the rule's elevation acted in the leg's current or last swing",
+     .symbol = "",
+     .read = [](const C& c, int leg) { return Flag(c.reflex_state().legs[leg].elevating); },
+     .index_names = kPerLeg},
+    {.name = "tc_offset",
+     .unit = "deg",
+     .meaning = "reflex offset of the TC forward limit (+ = further forward)",
+     .symbol = "",
+     .read = [](const C& c, int leg) { return c.adaptation().tc_offset_deg[leg]; },
+     .index_names = kPerLeg},
+    {.name = "ctr_offset",
+     .unit = "deg",
+     .meaning = "reflex offset of the CTr range (+ = leg down); reflex.stance_ctr is added to it",
+     .symbol = "",
+     .read = [](const C& c, int leg) { return c.adaptation().ctr_offset_deg[leg]; },
+     .index_names = kPerLeg},
+    {.name = "fti_offset",
+     .unit = "deg",
+     .meaning = "reflex offset of the FTi range (+ = tibia extended); reflex.stance_fti is "
+                "added to it",
+     .symbol = "",
+     .read = [](const C& c, int leg) { return c.adaptation().fti_offset_deg[leg]; },
+     .index_names = kPerLeg},
+    {.name = "elevator",
+     .meaning = "1 = the elevator reflex sets the leg's CTr and FTi commands and freezes its TC",
+     .symbol = "",
+     .read = [](const C& c, int leg) { return Flag(c.adaptation().elevator[leg]); },
+     .index_names = kPerLeg},
+    {.name = "backbone_cmd",
+     .meaning = "backbone joint command before the clip to [-1, 1] (normalized)",
+     .symbol = "BJ",
+     .read = [](const C& c, int) { return c.adaptation().backbone; }},
+    {.name = "backbone_offset",
+     .meaning = "backbone offset of the gap crossing or climbing (normalized, added to the "
+                "normal position)",
+     .symbol = "",
+     .read = [](const C& c, int) { return c.reflex_state().backbone_offset; }},
+    {.name = "gap_signal",
+     .meaning = "gap crossing: mean S_peak_prev of the front legs",
+     .symbol = "G",
+     .read = [](const C& c, int) { return c.reflex_state().gap.signal; }},
+    {.name = "gap_counter",
+     .unit = "ticks",
+     .meaning = "gap crossing: ticks since the crossing started (0 = none)",
+     .symbol = "k",
+     .read = [](const C& c, int) { return static_cast<double>(c.reflex_state().gap.counter); }},
+    {.name = "climb_n0",
+     .meaning = "climbing: low-passed range signal",
+     .symbol = "n0",
+     .read = [](const C& c, int) { return c.reflex_state().climb.n0; }},
+    {.name = "climb_n4",
+     .meaning = "climbing: low-passed front-foot loss (drives the front down)",
+     .symbol = "n4",
+     .read = [](const C& c, int) { return c.reflex_state().climb.n4; }},
+};
 
 }  // namespace
 
@@ -53,6 +167,7 @@ void AdaptiveController::Reset() {
   }
   reflexes_.Reset();
   adaptation_ = neural::LegAdaptation{};
+  input_ = ReflexInput{};
   rf_.fill(0.0);
   ctr_.fill(-1.0);
   // settle phase 2 (SettleParams): network and models settle, no command is sent
@@ -72,7 +187,8 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     // without forward models every prediction equals the contact: no error, no leg reflexes; the
     // range-sensor backbone control (climb mode) still acts, so both conditions share it
     const auto& rf = has_forward_models() ? rf_ : sensors.foot_contact;
-    reflexes_.Step({rf, sensors.foot_contact, ctr_, sensors.front_range}, adaptation_);
+    input_ = {rf, sensors.foot_contact, ctr_, sensors.front_range};
+    reflexes_.Step(input_, adaptation_);
     if (ticks_ < params_.settle.reflex_off_ticks) adaptation_ = neural::LegAdaptation{};
   }
   // the posture offsets (the body lift) act from the first tick in both conditions
@@ -88,6 +204,16 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
   }
   ++ticks_;
   return command;
+}
+
+void AdaptiveController::DescribeSignals(std::vector<SignalInfo>& out) const {
+  control::DescribeSignals(NetworkSignals(), out);
+  control::DescribeSignals<C>(kAdaptiveSignals, out);
+}
+
+void AdaptiveController::AppendSignals(std::vector<double>& row) const {
+  control::AppendSignals(NetworkSignals(), network_.signals(), row);
+  control::AppendSignals<C>(kAdaptiveSignals, *this, row);
 }
 
 }  // namespace sarnwalk::control

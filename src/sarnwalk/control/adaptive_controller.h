@@ -12,14 +12,15 @@
 //
 // Reset() first runs the network and the forward models for `settle.network_ticks` ticks without
 // sending a command (controller.h, SettleParams: the reservoirs' start transient otherwise gives
-// prediction errors of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The posture
-// offsets `reflex.stance_ctr/stance_fti` (the original controller's body lift) are added to every
-// leg's CTr/FTi offsets from the first tick; both act in both conditions, so the control condition
-// still differs only by having no forward-model reflexes.
+// prediction errors of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The
+// posture offsets `reflex.stance_ctr/stance_fti` (the original controller's body lift) are added to
+// every leg's CTr/FTi offsets from the first tick; both act in both conditions, so the control
+// condition still differs only by having no forward-model reflexes.
 //
 // One tick (sensors of the last tick in, commands out):
 //   1. Delta = RF(t-1) - FC(t-1) per leg, with RF(t-1) predicted from the efference copy m_C(t-1)
-//      that produced the motion the sensors report; reflexes update (their offsets act after `settle.reflex_off_ticks`);
+//      that produced the motion the sensors report; reflexes update (their offsets act after
+//      `settle.reflex_off_ticks`);
 //   2. the network steps with the reflexes' LegAdaptation -> commands and new efference copies;
 //   3. each forward model predicts RF(t) from its new efference copy.
 #include <array>
@@ -47,10 +48,17 @@ class AdaptiveController final : public Controller {
   void Reset() override;
   // throws UserError for a sensor value that is not finite or out of its range (CheckSensorFrame).
   const MotorCommand& Step(const SensorFrame& sensors) override;
+  // the network's signals (NetworkSignals), then the forward models' and the reflexes': RF, FC
+  // and Delta of the reflex step, the next prediction, S, E, S_peak, S_peak_prev, the phase, the
+  // offsets, the backbone, the gap crossing's G and k and the climbing neurons n0, n4.
+  void DescribeSignals(std::vector<SignalInfo>& out) const override;
+  void AppendSignals(std::vector<double>& row) const override;
 
   const ReflexState& reflex_state() const { return reflexes_.state(); }
   const neural::LegAdaptation& adaptation() const { return adaptation_; }
   const std::array<double, kNumLegs>& prediction() const { return rf_; }
+  // what the reflexes stepped on in the last tick (zeros after a reset and in the first tick).
+  const ReflexInput& reflex_input() const { return input_; }
   const neural::LocomotionNetwork& network() const { return network_; }
   bool has_forward_models() const { return static_cast<bool>(models_[0]); }
   ReflexRule reflex_rule() const { return rule_; }
@@ -65,6 +73,7 @@ class AdaptiveController final : public Controller {
   ReflexRule rule_ = ReflexRule::kDeadBand;  // resolved: never kAuto
   Reflexes reflexes_;
   neural::LegAdaptation adaptation_;
+  ReflexInput input_;                   // of the last reflex step
   std::array<double, kNumLegs> rf_{};   // predictions for the last efference copies
   std::array<double, kNumLegs> ctr_{};  // the last efference copies
   long ticks_ = 0;

@@ -3,6 +3,8 @@
 // commands (common/amos2.h). Every controller of the project implements it (the open-loop CPG gait
 // player and the adaptive controller with forward models), so trials, sweeps and the CLI treat them
 // alike. Controllers never see MuJoCo. Step() must not allocate: it runs once per control tick.
+// A controller lists the signals it computes (DescribeSignals, AppendSignals), which a trial
+// records per tick; it knows nothing of files.
 //
 // Controllers are looked up by name in one list (controller_registry.cc): adding one is one new
 // file and one line.
@@ -14,6 +16,7 @@
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/reflexes.h"
+#include "sarnwalk/control/signals.h"
 #include "sarnwalk/forward_model/forward_model.h"
 
 namespace sarnwalk::control {
@@ -90,6 +93,11 @@ class Controller {
   virtual void Reset() = 0;
   // one control tick: sensors of the last tick -> motor commands (valid until the next Step).
   virtual const MotorCommand& Step(const SensorFrame& sensors) = 0;
+  // the signals of a tick (signals.h): one entry per column, in the order AppendSignals writes.
+  virtual void DescribeSignals(std::vector<SignalInfo>& out) const = 0;
+  // appends the signals' values of the last Step (after a reset: of the reset state) to `row`.
+  // Reads only; allocates only if `row` has to grow. Not called unless a trial records.
+  virtual void AppendSignals(std::vector<double>& row) const = 0;
 };
 
 // one entry of the controller list.

@@ -21,4 +21,12 @@ const MotorCommand& OpenLoopController::Step(const SensorFrame& /*sensors*/) {
   return network_.Step();
 }
 
+void OpenLoopController::DescribeSignals(std::vector<SignalInfo>& out) const {
+  control::DescribeSignals(NetworkSignals(), out);
+}
+
+void OpenLoopController::AppendSignals(std::vector<double>& row) const {
+  control::AppendSignals(NetworkSignals(), network_.signals(), row);
+}
+
 }  // namespace sarnwalk::control

@@ -17,6 +17,9 @@ class OpenLoopController final : public Controller {
   std::string_view name() const override { return "open-loop"; }
   void Reset() override;
   const MotorCommand& Step(const SensorFrame& sensors) override;
+  // the network's signals (NetworkSignals).
+  void DescribeSignals(std::vector<SignalInfo>& out) const override;
+  void AppendSignals(std::vector<double>& row) const override;
 
   const neural::LocomotionNetwork& network() const { return network_; }
 

@@ -1,6 +1,7 @@
 #include "sarnwalk/experiment/trial.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -35,16 +36,78 @@ void CheckController(const std::string& name, const std::string& gait) {
   neural::GaitMi(gait);  // throws for an unknown gait, listing the gaits
 }
 
-void AppendRow(const SensorFrame& s, const MotorCommand& cmd, std::vector<double>& row) {
-  row.clear();
-  row.push_back(s.time);
-  for (double v : s.body_position) row.push_back(v);
-  for (double v : s.body_rpy) row.push_back(v);
-  for (double v : s.joint_angle) row.push_back(v);
-  for (double v : s.foot_contact) row.push_back(v);
-  for (double v : s.front_range) row.push_back(v);
-  for (double v : s.leg_ir) row.push_back(v);
-  for (double v : cmd) row.push_back(v);
+// what a trial records of one tick besides the controller's signals.
+struct TickSample {
+  const SensorFrame* frame;
+  const MotorCommand* command;
+};
+
+constexpr std::array<std::string_view, 2> kRangeNames = {"FR", "FL"};
+
+// the sensors, the body pose and the motor commands (the first columns of series.csv).
+constexpr control::Signal<TickSample> kTickSignals[] = {
+    {.name = "time_s",
+     .unit = "s",
+     .meaning = "simulated time since the start of the trial",
+     .symbol = "t",
+     .read = [](const TickSample& s, int) { return s.frame->time; }},
+    {.name = "x",
+     .unit = "m",
+     .meaning = "body position x, world frame",
+     .read = [](const TickSample& s, int) { return s.frame->body_position[0]; }},
+    {.name = "y",
+     .unit = "m",
+     .meaning = "body position y, world frame",
+     .read = [](const TickSample& s, int) { return s.frame->body_position[1]; }},
+    {.name = "z",
+     .unit = "m",
+     .meaning = "body position z (height), world frame",
+     .read = [](const TickSample& s, int) { return s.frame->body_position[2]; }},
+    {.name = "roll",
+     .unit = "rad",
+     .meaning = "body roll",
+     .read = [](const TickSample& s, int) { return s.frame->body_rpy[0]; }},
+    {.name = "pitch",
+     .unit = "rad",
+     .meaning = "body pitch (+ = nose up)",
+     .read = [](const TickSample& s, int) { return s.frame->body_rpy[1]; }},
+    {.name = "yaw",
+     .unit = "rad",
+     .meaning = "body yaw",
+     .read = [](const TickSample& s, int) { return s.frame->body_rpy[2]; }},
+    {.name = "angle",
+     .meaning = "joint angle sensor, normalized like the motor command (BJ: the backbone angle)",
+     .read = [](const TickSample& s, int m) { return s.frame->joint_angle[m]; },
+     .index_names = control::kPerMotor},
+    {.name = "contact",
+     .meaning = "foot contact sensor, 0 = none, 1 = full stance load",
+     .symbol = "FC",
+     .read = [](const TickSample& s, int leg) { return s.frame->foot_contact[leg]; },
+     .index_names = control::kPerLeg},
+    {.name = "range",
+     .meaning = "front range sensor (ultrasonic), 1 = near, 0 = nothing in range",
+     .symbol = "US",
+     .read = [](const TickSample& s, int i) { return s.frame->front_range[i]; },
+     .index_names = kRangeNames},
+    {.name = "ir",
+     .meaning = "leg infrared range sensor, 1 = near, 0 = nothing in range",
+     .read = [](const TickSample& s, int leg) { return s.frame->leg_ir[leg]; },
+     .index_names = control::kPerLeg},
+    {.name = "cmd",
+     .meaning = "motor command sent in this tick, normalized [-1, 1] (cmd_BJ: the backbone)",
+     .read = [](const TickSample& s, int m) { return (*s.command)[m]; },
+     .index_names = control::kPerMotor},
+};
+
+// one CSV field, quoted if it has a comma, quote or line break.
+std::string CsvField(std::string_view text) {
+  if (text.find_first_of(",\"\n") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (char ch : text) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + "\"";
 }
 
 // the course's start pose moved back and turned by the seeded amounts (trial.h, start pose).
@@ -101,7 +164,9 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
   r_.traverse_time_s = kNaN;
   r_.fall_time_s = kNaN;
   if (p_.record_series) {
-    r_.series.columns = SeriesColumns();
+    r_.series_dictionary = SeriesDictionary(*controller_);
+    for (const auto& c : r_.series_dictionary) r_.series.columns.push_back(c.name);
+    row_.reserve(r_.series.columns.size());
     r_.series.rows.reserve(static_cast<size_t>(max_ticks_ + 1));
     Record(sim_.command());
   }
@@ -109,7 +174,9 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
 }
 
 void TrialRun::Record(const MotorCommand& command) {
-  AppendRow(frame_, command, row_);
+  row_.clear();
+  control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command}, row_);
+  controller_->AppendSignals(row_);
   r_.series.rows.push_back(row_);
 }
 
@@ -199,15 +266,20 @@ ResolvedTrial ResolveTrial(const TrialParams& params) {
 
 void ValidateTrial(const TrialParams& params) { ResolveTrial(params); }
 
-std::vector<std::string> SeriesColumns() {
-  std::vector<std::string> c = {"time_s", "x", "y", "z", "roll", "pitch", "yaw"};
-  for (auto m : kMotorNames) c.push_back("angle_" + std::string(m));
-  for (auto l : kLegNames) c.push_back("contact_" + std::string(l));
-  c.push_back("range_FR");
-  c.push_back("range_FL");
-  for (auto l : kLegNames) c.push_back("ir_" + std::string(l));
-  for (auto m : kMotorNames) c.push_back("cmd_" + std::string(m));
-  return c;
+std::vector<control::SignalInfo> SeriesDictionary(const control::Controller& controller) {
+  std::vector<control::SignalInfo> d;
+  control::DescribeSignals<TickSample>(kTickSignals, d);
+  controller.DescribeSignals(d);
+  return d;
+}
+
+std::string DictionaryCsv(const std::vector<control::SignalInfo>& dictionary) {
+  std::string out = "name,unit,meaning,symbol\n";
+  for (const auto& c : dictionary) {
+    out += CsvField(c.name) + "," + CsvField(c.unit) + "," + CsvField(c.meaning) + "," +
+           CsvField(c.symbol) + "\n";
+  }
+  return out;
 }
 
 TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,

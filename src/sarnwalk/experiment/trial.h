@@ -1,7 +1,9 @@
 #pragma once
 // One trial: a course, a controller and a gait, run in simulation for a duration; the metrics of
 // the run (success, traverse time, distance, fall, ...) in a result (trial_result.h), and
-// optionally the per-tick time series of sensors and motor commands.
+// optionally the per-tick time series of sensors, motor commands and every signal the controller
+// computes (SeriesDictionary). Recording only reads: a trial's numbers are the same with or
+// without it.
 //
 // A trial is resolved once (ResolveTrial): its course with the course parameters, the gait and the
 // backbone mode (the course's defaults, sim/course.h CourseDefaults, unless the parameters name
@@ -54,8 +56,8 @@ struct TrialParams {
   // the adaptive controller (control/adaptive_controller.h)
   // a kind of forward_model/registry.h, or none (the control condition)
   std::string forward_model = std::string(forward_model::kDefaultForwardModel);
-  std::string backbone = "auto";       // auto (the course's default), none, gap, climb
-  control::SettleParams settle;        // how the trial starts (control/controller.h)
+  std::string backbone = "auto";  // auto (the course's default), none, gap, climb
+  control::SettleParams settle;   // how the trial starts (control/controller.h)
   control::ReflexParams reflex;
   control::GapParams gap;
   control::ClimbParams climb;
@@ -154,9 +156,14 @@ TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,
 TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
                      const TrialHooks& hooks = {});
 
-// column names of the time series: time_s, x, y, z, roll, pitch, yaw, angle_<motor> x 19,
-// contact_<leg> x 6, range_FR, range_FL, ir_<leg> x 6, cmd_<motor> x 19.
-std::vector<std::string> SeriesColumns();
+// the columns of the time series, in order, with their units and meanings (control/signals.h):
+// time_s, x, y, z, roll, pitch, yaw, angle_<motor> x 19, contact_<leg> x 6, range_FR, range_FL,
+// ir_<leg> x 6, cmd_<motor> x 19, then the signals of `controller` (Controller::DescribeSignals).
+// Row 0 is the start (the reset controller, the standing robot); row t the sensors after tick t's
+// command and the signals the controller computed in tick t (from the sensors of row t - 1).
+std::vector<control::SignalInfo> SeriesDictionary(const control::Controller& controller);
+// the dictionary as CSV text: a header name,unit,meaning,symbol and one line per column.
+std::string DictionaryCsv(const std::vector<control::SignalInfo>& dictionary);
 
 // the summary as a JSON object text (no time series), keys in alphabetical order: the result's
 // fields (trial_result.h, NaN as null); the course, its parameters with the defaults resolved

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sarnwalk/control/signals.h"
 #include "sarnwalk/io/files.h"
 
 namespace sarnwalk::experiment {
@@ -44,8 +45,9 @@ struct TrialResult {
   double wall_time_s = 0.0;         // s of wall-clock time (not reproducible)
   double realtime_factor = 0.0;     // sim_time_s / wall_time_s (not reproducible)
   // per-tick time series (empty unless TrialParams::record_series); not in the field list: it is
-  // written as series.csv (trial.h SeriesColumns)
+  // written as series.csv, and the dictionary of its columns (trial.h SeriesDictionary)
   io::Table series;
+  std::vector<control::SignalInfo> series_dictionary;
 
   template <class V>
   void Visit(V& v) {

@@ -80,9 +80,9 @@ SensorFrame FrameOf(const io::Table& t, const std::map<std::string, size_t>& col
 }
 
 // an adaptive run with the SARN models on the gap course, through the start of a crossing
-// (seed 1 reaches the gap at ~7 s): Delta = RF - FC with FC the previous row's contact; a replay
-// of the recorded sensors gives the recorded S, E, G, k and commands; cmd_BJ is the backbone
-// command; the result is the same without recording.
+// (seed 1 reaches the gap at ~7 s): Delta = RF - FC, with FC the previous row's contact and RF the
+// previous row's prediction; a replay of the recorded sensors gives the recorded S, E, G, k and
+// commands; cmd_BJ is the backbone command; the result is the same without recording.
 TEST(Series, AdaptiveGapRunRecordsWhatTheControllerComputed) {
   TrialParams p = Params("adaptive", "sarn", 10.0);
   p.models = LoadOrTrainModels("sarn", "", RobotXml());
@@ -106,6 +106,7 @@ TEST(Series, AdaptiveGapRunRecordsWhatTheControllerComputed) {
       ASSERT_EQ(v[col.at("delta_" + leg)], rf - fc) << "tick " << t << " leg " << leg;
       if (t > 1) {
         ASSERT_EQ(fc, s.rows[t - 1][col.at("contact_" + leg)]) << "tick " << t;
+        ASSERT_EQ(rf, s.rows[t - 1][col.at("prediction_" + leg)]) << "tick " << t;
       }
       const control::LegReflexState& st = replay.reflex_state().legs[i];
       ASSERT_EQ(v[col.at("search_" + leg)], st.search) << "tick " << t << " leg " << leg;

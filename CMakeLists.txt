@@ -84,6 +84,7 @@ set_target_properties(sarnwalk PROPERTIES INSTALL_RPATH "${SARNWALK_MUJOCO_LIBDI
 install(TARGETS sarnwalk RUNTIME DESTINATION bin)
 install(DIRECTORY models configs DESTINATION share/sarnwalk)
 install(PROGRAMS tools/plot_experiment.py tools/plot_training.py tools/model_file.py
+        tools/load_series.py
         DESTINATION share/sarnwalk/tools)
 
 # Tests: tests/<module>/*_test.cc -> one executable per module, discovered by CTest.

@@ -132,5 +132,36 @@ TEST(Series, AdaptiveGapRunRecordsWhatTheControllerComputed) {
   EXPECT_EQ(a.dump(), b.dump());
 }
 
+// the rule in use adds its own state: the dasgupta2015 rule's low-passed foot signal f, prediction
+// p and error ebar, recomputed here from the recorded FC and RF columns with the rule's equations
+// (f(t) = a (1 - 2 FC) + (1 - a) f(t-1), p likewise from RF, ebar(t) = l ebar(t-1) + (1 - l)(f -
+// p)).
+TEST(Series, TheRuleInUseRecordsItsOwnState) {
+  TrialParams p = Params("adaptive", "sarn", 5.0);
+  p.models = LoadOrTrainModels("sarn", "", RobotXml());
+  p.reflex.rule = "dasgupta2015";
+  const TrialResult r = RunTrial(p, RobotXml());
+  ASSERT_EQ(r.status, "ok") << r.reason;
+  const auto col = Index(r.series);
+  ASSERT_TRUE(col.count("rule_error_lp_R0") && col.count("rule_search_prev_L2"));
+  EXPECT_EQ(col.count("rule_elevate_prev_R0"), 0u);  // the dead-band rule's column is not there
+  const double a = p.reflex.manoonpong2013.an_foot_filter,
+               l = p.reflex.dasgupta2015.rc_error_lowpass;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const std::string name(kLegNames[leg]);
+    double f = -1, pr = -1, ebar = 0;
+    // rows 0 (the start) and 1 (the first tick) come before the first reflex step
+    for (size_t t = 2; t < r.series.rows.size(); ++t) {
+      const auto& v = r.series.rows[t];
+      f = a * (1 - 2 * v[col.at("fc_" + name)]) + (1 - a) * f;
+      pr = a * (1 - 2 * v[col.at("rf_" + name)]) + (1 - a) * pr;
+      ebar = l * ebar + (1 - l) * (f - pr);
+      ASSERT_NEAR(v[col.at("rule_foot_signal_" + name)], f, 1e-12) << name << " row " << t;
+      ASSERT_NEAR(v[col.at("rule_predicted_signal_" + name)], pr, 1e-12) << name << " row " << t;
+      ASSERT_NEAR(v[col.at("rule_error_lp_" + name)], ebar, 1e-12) << name << " row " << t;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sarnwalk::experiment

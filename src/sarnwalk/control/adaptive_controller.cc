@@ -209,11 +209,16 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
 void AdaptiveController::DescribeSignals(std::vector<SignalInfo>& out) const {
   control::DescribeSignals(NetworkSignals(), out);
   control::DescribeSignals<C>(kAdaptiveSignals, out);
+  // the rule in use adds its own state (the columns depend on the rule)
+  std::visit([&](const auto& rule) { control::DescribeSignals(RuleSignals(rule), out); },
+             reflexes_.rule());
 }
 
 void AdaptiveController::AppendSignals(std::vector<double>& row) const {
   control::AppendSignals(NetworkSignals(), network_.signals(), row);
   control::AppendSignals<C>(kAdaptiveSignals, *this, row);
+  std::visit([&](const auto& rule) { control::AppendSignals(RuleSignals(rule), rule, row); },
+             reflexes_.rule());
 }
 
 }  // namespace sarnwalk::control

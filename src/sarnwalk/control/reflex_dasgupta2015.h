@@ -29,6 +29,7 @@
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/reflex_leg.h"
 #include "sarnwalk/control/reflex_manoonpong2013.h"
+#include "sarnwalk/control/signals.h"
 #include "sarnwalk/forward_model/adaptive_neuron.h"
 #include "sarnwalk/neural/motor_mapping.h"
 
@@ -131,5 +132,37 @@ class Dasgupta2015Rule {
   double kp_, kid_;  // kp, ki = kd
   std::array<LegState, kNumLegs> legs_{};
 };
+
+// the rule's own per-leg state, recorded per tick (signals.h; its value A is the controller's
+// `search` column).
+using D15 = Dasgupta2015Rule;
+inline constexpr Signal<D15> kDasgupta2015Signals[] = {
+    {.name = "rule_foot_signal",
+     .meaning = "dasgupta2015 rule: the low-passed foot signal f (-1 = contact, +1 = none)",
+     .symbol = "f",
+     .read = [](const D15& r, int leg) { return r.leg(static_cast<Leg>(leg)).foot_signal; },
+     .index_names = kPerLeg},
+    {.name = "rule_predicted_signal",
+     .meaning = "dasgupta2015 rule: the prediction through the same low-pass, p",
+     .symbol = "p",
+     .read = [](const D15& r, int leg) { return r.leg(static_cast<Leg>(leg)).predicted_signal; },
+     .index_names = kPerLeg},
+    {.name = "rule_error_lp",
+     .meaning = "dasgupta2015 rule: the low-passed error ebar of e = f - p",
+     .symbol = "ebar",
+     .read = [](const D15& r, int leg) { return r.leg(static_cast<Leg>(leg)).error_lp; },
+     .index_names = kPerLeg},
+    {.name = "rule_error_sum",
+     .meaning = "dasgupta2015 rule: the sum I of |ebar| over the stance (the PID's integral)",
+     .symbol = "I",
+     .read = [](const D15& r, int leg) { return r.leg(static_cast<Leg>(leg)).error_sum; },
+     .index_names = kPerLeg},
+    {.name = "rule_search_prev",
+     .meaning = "dasgupta2015 rule: A at the last tick of the previous stance (scales the offsets)",
+     .symbol = "A_prev",
+     .read = [](const D15& r, int leg) { return r.leg(static_cast<Leg>(leg)).search_prev; },
+     .index_names = kPerLeg},
+};
+inline std::span<const Signal<D15>> RuleSignals(const D15&) { return kDasgupta2015Signals; }
 
 }  // namespace sarnwalk::control

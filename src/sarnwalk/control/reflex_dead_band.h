@@ -26,13 +26,15 @@
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/reflex_leg.h"
+#include "sarnwalk/control/signals.h"
 #include "sarnwalk/neural/motor_mapping.h"
 
 namespace sarnwalk::control {
 
 struct DeadBandParams {
   double d0 = 0.5;  // dead band, error below it does not accumulate (key dead_band)
-  // searching gains and limits; the rough course has stronger ones (its defaults, sim/course_registry.cc)
+  // searching gains and limits; the rough course has stronger ones (its defaults,
+  // sim/course_registry.cc)
   double search_ctr_gain = 1.0;    // g_ctr, deg per unit of a
   double search_fti_gain = 1.0;    // g_fti, deg per unit of a
   double search_ctr_max = 30.0;    // max_ctr, deg (every rule)
@@ -122,5 +124,19 @@ class DeadBandRule {
   DeadBandParams p_;
   std::array<LegState, kNumLegs> legs_{};
 };
+
+// the rule's own per-leg state, recorded per tick (signals.h; the shared S and E are the
+// controller's columns).
+inline constexpr Signal<DeadBandRule> kDeadBandSignals[] = {
+    {.name = "rule_elevate_prev",
+     .meaning = "dead-band rule: E at the end of the previous swing (the elevation memory)",
+     .symbol = "E_prev",
+     .read = [](const DeadBandRule& r,
+                int leg) { return r.leg(static_cast<Leg>(leg)).elevate_prev; },
+     .index_names = kPerLeg},
+};
+inline std::span<const Signal<DeadBandRule>> RuleSignals(const DeadBandRule&) {
+  return kDeadBandSignals;
+}
 
 }  // namespace sarnwalk::control

@@ -30,6 +30,7 @@
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/reflex_leg.h"
+#include "sarnwalk/control/signals.h"
 #include "sarnwalk/forward_model/adaptive_neuron.h"
 #include "sarnwalk/neural/motor_mapping.h"
 
@@ -136,5 +137,18 @@ class Manoonpong2013Rule {
   SearchLimits limits_;
   std::array<LegState, kNumLegs> legs_{};
 };
+
+// the rule's own per-leg state, recorded per tick (signals.h).
+inline constexpr Signal<Manoonpong2013Rule> kManoonpong2013Signals[] = {
+    {.name = "rule_foot_signal",
+     .meaning = "manoonpong2013 rule: the low-passed foot signal f (-1 = contact, +1 = none)",
+     .symbol = "f",
+     .read = [](const Manoonpong2013Rule& r,
+                int leg) { return r.leg(static_cast<Leg>(leg)).foot_signal; },
+     .index_names = kPerLeg},
+};
+inline std::span<const Signal<Manoonpong2013Rule>> RuleSignals(const Manoonpong2013Rule&) {
+  return kManoonpong2013Signals;
+}
 
 }  // namespace sarnwalk::control

@@ -34,7 +34,7 @@ const std::vector<BadInput>& Cases() {
       {"run flat --controller adaptive --param friction=99", "friction must be in [0.05, 5]"},
       {"run flat --controller adaptive --model missing.txt", "cannot read file 'missing.txt'"},
       {"run gap --controller adaptive --gait tripod",
-       "the forward models are trained for wave, tetrapod and caterpillar, got gait 'tripod'"},
+       "the forward models are trained for wave, tetrapod, caterpillar, got gait 'tripod'"},
       {"run flat --set sim.control_period=1 --set sim.substeps=1", "use substeps >= 100"},
       {"run rough --param size=20 --param cell=0.02 --param plateau=0.05",
        "vertex-plateau comparisons, more than 1000000000"},

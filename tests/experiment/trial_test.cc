@@ -160,7 +160,7 @@ TEST(Trial, ForwardModelsAreCheckedBeforeTheyAreThereAndWhenTheyCome) {
   p.gait = "tripod";
   EXPECT_THAT(
       testing::ErrorOf([&] { ResolveTrial(p); }),
-      ::testing::HasSubstr("trained for wave, tetrapod and caterpillar, got gait 'tripod'"));
+      ::testing::HasSubstr("trained for wave, tetrapod, caterpillar, got gait 'tripod'"));
   p.gait = "";
   p.forward_model = "adaptive-neuron";
   ResolvedTrial t = ResolveTrial(p);

@@ -1,8 +1,10 @@
 #include "sarnwalk/control/adaptive_controller.h"
 
+#include <algorithm>
 #include <array>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/common/names.h"
 #include "sarnwalk/neural/gaits.h"
 
 namespace sarnwalk::control {
@@ -131,10 +133,10 @@ constexpr Signal<C> kAdaptiveSignals[] = {
 }  // namespace
 
 int GaitSlot(std::string_view gait) {
-  if (gait == "wave") return 0;
-  if (gait == "tetrapod") return 1;
-  if (gait == "caterpillar") return 2;
-  throw UserError("the forward models are trained for wave, tetrapod and caterpillar, got gait '" +
+  const auto& slots = forward_model::kGaitSlotNames;
+  const auto found = std::find(slots.begin(), slots.end(), gait);
+  if (found != slots.end()) return static_cast<int>(found - slots.begin());
+  throw UserError("the forward models are trained for " + JoinNames(slots) + ", got gait '" +
                   std::string(gait) + "'");
 }
 

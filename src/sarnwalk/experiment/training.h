@@ -61,8 +61,8 @@ struct TrainingParams {
   }
 };
 
-inline constexpr std::array<std::string_view, forward_model::kNumGaitSlots> kTrainingGaits = {
-    "wave", "tetrapod", "caterpillar"};
+// the gaits of the training walk, one block per gait slot.
+inline constexpr const auto& kTrainingGaits = forward_model::kGaitSlotNames;
 
 struct TrainingResult {
   std::string status = "ok";  // "ok", or "failed" with a reason (simulation or learning trouble)

@@ -27,7 +27,11 @@
 
 namespace sarnwalk::forward_model {
 
-inline constexpr int kNumGaitSlots = 3;  // wave, tetrapod, caterpillar
+inline constexpr int kNumGaitSlots = 3;
+// the gait of each slot (the paper's readouts z1, z2, z3): what a slot is trained on and the gait
+// that selects it.
+inline constexpr std::array<std::string_view, kNumGaitSlots> kGaitSlotNames = {"wave", "tetrapod",
+                                                                               "caterpillar"};
 
 class ForwardModel {
  public:

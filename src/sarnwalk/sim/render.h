@@ -1,7 +1,8 @@
 #pragma once
 // Offscreen rendering of a simulation: an OSMesa (software GL) context, MuJoCo's offscreen
 // framebuffer, a camera that tracks the robot's rear body, PNG snapshots (lodepng) and MP4 videos
-// (raw RGB frames piped to ffmpeg, libx264). Reference mujoco-notes.md section 5.
+// (raw RGB frames piped to ffmpeg, libx264). How and at what cost: docs/mujoco.md, "Headless
+// rendering".
 //
 // - Renderer owns the GL context and the mjrContext (RAII); it is bound to one compiled model
 //   (textures and heightfields are uploaded once). One renderer per process at a time: OSMesa makes

@@ -72,11 +72,12 @@ sarnwalk_module(io DEPS sarnwalk_common tomlplusplus::tomlplusplus nlohmann_json
 sarnwalk_module(forward_model DEPS sarnwalk_reservoir sarnwalk_neural)
 sarnwalk_module(control DEPS sarnwalk_neural sarnwalk_forward_model)
 sarnwalk_module(experiment DEPS sarnwalk_control sarnwalk_sim sarnwalk_io Threads::Threads)
+sarnwalk_module(reproduce DEPS sarnwalk_experiment)
 
 file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sarnwalk/cli/*.cc)
 add_executable(sarnwalk ${_cli_src})
 target_compile_options(sarnwalk PRIVATE ${SARNWALK_WARNINGS})
-target_link_libraries(sarnwalk PRIVATE sarnwalk_experiment sarnwalk_io CLI11::CLI11)
+target_link_libraries(sarnwalk PRIVATE sarnwalk_reproduce sarnwalk_experiment sarnwalk_io CLI11::CLI11)
 
 # cmake --install build --prefix P: P/bin/sarnwalk (its RPATH keeps the venv's libmujoco) and its
 # files in P/share/sarnwalk (io/files.h looks there), so it runs from any folder

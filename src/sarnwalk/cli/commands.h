@@ -66,5 +66,7 @@ void AddReservoirBenchCommand(CLI::App& app, Context& ctx);
 void AddTrainCommand(CLI::App& app, Context& ctx);
 void AddExperimentCommand(CLI::App& app, Context& ctx);
 void AddConvertModelCommand(CLI::App& app, Context& ctx);
+void AddReproduceCommand(CLI::App& app, Context& ctx);
+void AddReproduceCommand(CLI::App& app, Context& ctx);
 
 }  // namespace sarnwalk::cli

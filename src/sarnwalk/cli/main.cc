@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
   cli::AddTrainCommand(app, ctx);
   cli::AddExperimentCommand(app, ctx);
   cli::AddConvertModelCommand(app, ctx);
+  cli::AddReproduceCommand(app, ctx);
 
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

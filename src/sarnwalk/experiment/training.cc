@@ -113,7 +113,7 @@ std::vector<std::string> TrainingColumns() {
 // the online (supervised) learning over the walk: each gait block trains its slot and stores it at
 // the end; the last cycle's evaluation windows give the MSE and the weight change per slot.
 void LearnOnline(const TrainingParams& p, const WalkRecord& walk, TrainingResult& result,
-                 const TrainingProgress& progress) {
+                 const TrainingProgress& progress, const TrainingObserver& observer) {
   const long total = static_cast<long>(walk.ctr.size());
   auto& table = result.series;
   table.columns = TrainingColumns();
@@ -152,6 +152,7 @@ void LearnOnline(const TrainingParams& p, const WalkRecord& walk, TrainingResult
       }
     }
     table.rows.push_back(std::move(row));
+    if (observer) observer(t, result.models);
     if (progress && t % 1000 == 0) progress("learn", t, total);
   }
   for (int l = 0; l < kNumLegs; ++l) {
@@ -164,7 +165,7 @@ void LearnOnline(const TrainingParams& p, const WalkRecord& walk, TrainingResult
 }  // namespace
 
 TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,
-                             const TrainingProgress& progress) {
+                             const TrainingProgress& progress, const TrainingObserver& observer) {
   TrainingParams p = params;
   ValidateTraining(p);
   TrainingResult result;
@@ -181,7 +182,7 @@ TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& wal
   }
   const auto t0 = std::chrono::steady_clock::now();  // pre-training and learning
   MakeAndPrepare(p, walk, result, progress);
-  LearnOnline(p, walk, result, progress);
+  LearnOnline(p, walk, result, progress, observer);
   if (progress) progress("learn", total, total);
   result.train_wall_s = Seconds(t0);
   return result;

@@ -99,8 +99,13 @@ WalkRecord RecordTrainingWalk(const TrainingParams& params, const std::string& r
 // kMaxTrainingTicks; throws UserError naming the value. The functions below call it first.
 void ValidateTraining(const TrainingParams& params);
 
+// called after each tick of the online learning (step 3) with the tick and the six models (e.g.
+// to record their readout weights); only reads.
+using TrainingObserver = std::function<void(long tick, const control::LegModels& models)>;
+
 // steps 2 and 3 on a recorded walk (its ticks must follow params' gait_block and cycles).
 TrainingResult LearnFromWalk(const TrainingParams& params, const WalkRecord& walk,
-                             const TrainingProgress& progress = {});
+                             const TrainingProgress& progress = {},
+                             const TrainingObserver& observer = {});
 
 }  // namespace sarnwalk::experiment

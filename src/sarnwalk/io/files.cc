@@ -149,16 +149,20 @@ std::filesystem::path FindShippedFile(const std::filesystem::path& relative) {
              : std::filesystem::path();
 }
 
-int RunProgramQuietly(const std::vector<std::string>& argv) {
+int RunProgramQuietly(const std::vector<std::string>& argv) { return RunProgram(argv, ""); }
+
+int RunProgram(const std::vector<std::string>& argv, const std::filesystem::path& log) {
   if (argv.empty()) return -1;
+  const std::string out = log.empty() ? std::string("/dev/null") : log.string();
+  const int mode = log.empty() ? O_WRONLY : O_WRONLY | O_CREAT | O_APPEND;
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), mode, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = -1;
   const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

@@ -60,6 +60,8 @@ std::filesystem::path FindShippedFile(const std::filesystem::path& relative);
 // characters); standard input from /dev/null, its output discarded; waits for it. Returns its exit
 // code, or -1 if it could not be started or was ended by a signal.
 int RunProgramQuietly(const std::vector<std::string>& argv);
+// the same with its standard output and error appended to the file `log` (created if missing).
+int RunProgram(const std::vector<std::string>& argv, const std::filesystem::path& log);
 
 // a table of numbers with named columns, rendered as CSV (header line, %.9g values).
 struct Table {

@@ -1,0 +1,227 @@
+// Fig. 9 and the behaviours table: the experiments of experiment/experiments.h (the same trials as
+// `sarnwalk experiment NAME --trials N`, with the forward models trained by the report), counted
+// per condition as successes, falls, time-outs (ran to the end without reaching the goal) and
+// errors (numerical failures) apart, with the 95 % Wilson interval of the success rate and the
+// mean, SD, median and interquartile range of the success times.
+#include <algorithm>
+#include <cmath>
+
+#include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/io/files.h"
+#include "sarnwalk/reproduce/figures.h"
+#include "sarnwalk/reproduce/stats.h"
+
+namespace sarnwalk::reproduce {
+namespace {
+
+struct Counts {
+  std::map<std::string, std::string> labels;
+  int trials = 0, successes = 0, falls = 0, timeouts = 0, errors = 0;
+  std::vector<double> times;  // s, success times
+};
+
+std::vector<Counts> Count(const experiment::ExperimentResult& r) {
+  std::vector<Counts> out;
+  for (const auto& c : r.conditions) {
+    Counts k;
+    for (const auto& [name, value] : c.labels) k.labels[name] = value;
+    for (const auto& rec : r.records) {
+      bool match = true;
+      for (const auto& [name, value] : k.labels) {
+        match = match && rec.summary["labels"].value(name, "") == value;
+      }
+      if (!match) continue;
+      const auto& s = rec.summary;
+      ++k.trials;
+      if (s.value("status", "") != "ok") {
+        ++k.errors;
+      } else if (s.value("success", false)) {
+        ++k.successes;
+        k.times.push_back(s["traverse_time_s"].get<double>());
+      } else if (s.value("fell", false)) {
+        ++k.falls;
+      } else {
+        ++k.timeouts;
+      }
+    }
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
+nlohmann::json CountsJson(const Counts& k) {
+  const Interval ci = WilsonInterval(k.successes, k.trials);
+  nlohmann::json j = k.labels;
+  j.update({{"trials", k.trials},
+            {"successes", k.successes},
+            {"falls", k.falls},
+            {"timeouts", k.timeouts},
+            {"errors", k.errors},
+            {"success_ci95", {Round(ci.lo, 4), Round(ci.hi, 4)}},
+            {"mean_time_s", Num(Round(Mean(k.times), 3))},
+            {"sd_time_s", Num(Round(SampleSd(k.times), 3))},
+            {"median_time_s", Num(Round(Quantile(k.times, 0.5), 3))},
+            {"iqr_time_s",
+             {Num(Round(Quantile(k.times, 0.25), 3)), Num(Round(Quantile(k.times, 0.75), 3))}}});
+  return j;
+}
+
+std::string Rate(const Counts& k) {
+  const Interval ci = WilsonInterval(k.successes, k.trials);
+  return Format("%d/%d [%.2f, %.2f]", k.successes, k.trials, ci.lo, ci.hi);
+}
+
+std::string TimeText(const Counts& k) {
+  if (k.times.empty()) return "-";
+  return Format("%.1f +- %.1f (median %.1f)", Mean(k.times),
+                k.times.size() > 1 ? SampleSd(k.times) : 0.0, Quantile(k.times, 0.5));
+}
+
+experiment::ExperimentResult RunNamed(FigureContext& c, const std::string& figure,
+                                      const std::string& name, int trials) {
+  experiment::ExperimentParams e;
+  e.trials = trials;
+  e.jobs = c.jobs();
+  const experiment::ModelProvider models = [&c](const std::string& kind) {
+    return c.Models(kind);
+  };
+  for (const char* kind : {"sarn", "adaptive-neuron"}) c.Models(kind);  // trained before threads
+  const auto dir = c.Dir(figure);
+  long last = -1;
+  const auto progress = [&c, &last, &name](int done, int total) {
+    if (done == total || done * 10 / total != last) {
+      last = done * 10 / total;
+      c.Log("    " + name + ": " + std::to_string(done) + " / " + std::to_string(total) +
+            " trials");
+    }
+  };
+  auto result = experiment::RunExperiment(experiment::FindExperiment(name), e, models,
+                                          c.robot_xml(), {dir / "records", progress});
+  io::WriteFileAtomic(dir / "trials.csv", experiment::TrialsCsv(result));
+  io::WriteFileAtomic(dir / "conditions.json", experiment::ConditionsJson(result));
+  return result;
+}
+
+const Counts& Find(const std::vector<Counts>& all, const std::string& key1, const std::string& v1,
+                   const std::string& key2, const std::string& v2) {
+  for (const auto& k : all) {
+    if (k.labels.at(key1) == v1 && k.labels.at(key2) == v2) return k;
+  }
+  throw std::logic_error("no condition " + v1 + " " + v2);
+}
+
+PanelTable CountsTable(const std::vector<Counts>& all, const std::string& caption) {
+  PanelTable t{caption, {}, {}};
+  if (all.empty()) return t;
+  for (const auto& [name, value] : all[0].labels) t.columns.push_back(name);
+  for (const char* c : {"successes [95 % CI]", "falls", "time-outs", "errors",
+                        "success time s: mean +- SD (median)"}) {
+    t.columns.push_back(c);
+  }
+  for (const auto& k : all) {
+    std::vector<nlohmann::json> row;
+    for (const auto& [name, value] : k.labels) row.push_back(value);
+    row.insert(row.end(), {Rate(k), k.falls, k.timeouts, k.errors, TimeText(k)});
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+// <figure>/counts.json: every condition's counts (CountsJson), for the plots.
+void WriteCounts(const FigureContext& c, const std::string& figure,
+                 const std::vector<Counts>& counts) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& k : counts) j.push_back(CountsJson(k));
+  io::WriteFileAtomic(c.Dir(figure) / "counts.json", j.dump(1) + "\n");
+}
+
+// trials per condition: the paper's 10, or 2 for a quick check.
+int Trials(const FigureContext& c) { return c.quick() ? 2 : 10; }
+
+}  // namespace
+
+std::vector<Panel> ElasticFigure(FigureContext& c) {
+  const int trials = Trials(c);
+  const auto counts = Count(RunNamed(c, "fig9", "elastic-terrain", trials));
+  WriteCounts(c, "fig9", counts);
+  Panel p;
+  p.id = "fig9";
+  p.title = "success time on uneven terrain of elasticity 1, 5 and 10";
+  p.paper = "over 10 trials per surface, the reservoir forward model crosses the uneven terrain "
+            "about 25 % faster on average than the adaptive-neuron forward model";
+  nlohmann::json conditions = nlohmann::json::array(), ratios;
+  for (const auto& k : counts) conditions.push_back(CountsJson(k));
+  int faster = 0;
+  std::string text;
+  for (const char* e : {"1", "5", "10"}) {
+    const auto& s = Find(counts, "forward_model", "sarn", "elasticity", e);
+    const auto& a = Find(counts, "forward_model", "adaptive-neuron", "elasticity", e);
+    const double ratio = Mean(s.times) / Mean(a.times);
+    ratios[e] = Num(ratio);
+    faster += ratio <= 0.85 && s.successes >= a.successes ? 1 : 0;
+    text += Format("%se = %s: SARN %s s (%s) vs adaptive neuron %s s (%s), ratio %.2f",
+                   text.empty() ? "" : "; ", e, TimeText(s).c_str(), Rate(s).c_str(),
+                   TimeText(a).c_str(), Rate(a).c_str(), ratio);
+  }
+  p.numbers = {{"conditions", conditions}, {"time_ratio_sarn_to_an", ratios}, {"trials", trials}};
+  p.measured = text;
+  p.verdict = faster == 3 ? Verdict::kReproduced
+              : faster > 0 ? Verdict::kPartly
+                           : Verdict::kNotReproduced;
+  p.reason = Format("criterion per surface: SARN's mean success time at most 0.85 of the adaptive "
+                    "neuron's, with no fewer successes; holds on %d of 3. Each model drives its "
+                    "own controller's reflex rule with fixed gains, so the times compare the "
+                    "controllers, not the forward models alone (docs/deviations.md)",
+                    faster);
+  p.images = {"fig9/fig9.png"};
+  p.tables = {CountsTable(counts, "per condition (" + std::to_string(trials) + " seeds each)")};
+  return {p};
+}
+
+std::vector<Panel> BehavioursFigure(FigureContext& c) {
+  const int trials = Trials(c);
+  const auto counts = Count(RunNamed(c, "behaviours", "behaviours", trials));
+  WriteCounts(c, "behaviours", counts);
+  struct Claim {
+    const char* course;
+    const char* title;
+    const char* paper;
+  };
+  const Claim claims[] = {
+      {"gap", "gap course (15 cm and 11 cm)",
+       "the forward models let the robot cross a 15 cm gap (the maximum cross-able distance, "
+       "44 % of its body length) and an 11 cm gap"},
+      {"rough", "rough terrain", "the robot walks over rough terrain with the forward models"},
+      {"obstacle", "15 cm obstacle", "the robot climbs a 15 cm obstacle (86 % of its leg length)"},
+      {"stairs", "stairs", "the robot climbs a flight of stairs"}};
+  std::vector<Panel> out;
+  for (const auto& cl : claims) {
+    const auto& s = Find(counts, "course", cl.course, "forward_model", "sarn");
+    const auto& n = Find(counts, "course", cl.course, "forward_model", "none");
+    const Interval cs = WilsonInterval(s.successes, s.trials),
+                   cn = WilsonInterval(n.successes, n.trials);
+    Panel p;
+    p.id = std::string("behaviours-") + cl.course;
+    p.title = cl.title;
+    p.paper = cl.paper;
+    p.numbers = {{"sarn", CountsJson(s)}, {"none", CountsJson(n)}};
+    p.measured = Format("with SARN %s, %s s; without forward models %s, %s s", Rate(s).c_str(),
+                        TimeText(s).c_str(), Rate(n).c_str(), TimeText(n).c_str());
+    const bool succeeds = s.successes >= 0.8 * s.trials;
+    const bool needed = cs.lo > cn.hi;
+    p.verdict = succeeds && needed ? Verdict::kReproduced
+                : succeeds         ? Verdict::kPartly
+                                   : Verdict::kNotReproduced;
+    p.reason = Format("criteria: SARN succeeds in at least 80 %% of the trials (%s); its 95 %% "
+                      "interval lies above that of the control condition, the same network "
+                      "without forward models (%s)",
+                      succeeds ? "holds" : "fails", needed ? "holds" : "fails");
+    p.images = {"behaviours/behaviours.png"};
+    out.push_back(std::move(p));
+  }
+  out.front().tables = {CountsTable(counts, "every course, " + std::to_string(trials) +
+                                                " seeds per condition")};
+  return out;
+}
+
+}  // namespace sarnwalk::reproduce

@@ -1,0 +1,266 @@
+// Figs. 6-8: one walk each with the SARN forward models (seed 1), its signals and frames.
+//
+// Fig. 6 (rough): the tick at which the robot leaves the patch (reaches the goal line 0.3 m
+// beyond its border) and the accumulated errors on the patch against those on the flat floor
+// after it (mean over legs and ticks of S + |E|; the walk goes on for kAfterRough s after leaving).
+//
+// Fig. 7 (two gaps): the crossings of the gap controller (control/gap_crossing.h), read from its
+// counter k: a crossing starts where k = 1 (tilt up), turns down at k = t_up + 1 and returns to
+// normal at k = t_down + 1; a crossing belongs to the second gap if the body has passed the far
+// edge of the first gap when it starts.
+//
+// Fig. 8 (obstacle, stairs): success and the backbone's range of motion (degrees, 1 normalized
+// = 45 deg) driven by the range sensors.
+#include <algorithm>
+#include <cmath>
+
+#include "sarnwalk/common/amos2.h"
+#include "sarnwalk/reproduce/figures.h"
+#include "sarnwalk/reproduce/stats.h"
+#include "sarnwalk/reproduce/walks.h"
+
+namespace sarnwalk::reproduce {
+namespace {
+
+constexpr double kAfterRough = 15.0;   // s of flat walking recorded after leaving the patch
+constexpr double kBackboneDeg = 45.0;  // deg per normalized backbone unit
+constexpr double kPaperTick = 0.037;   // s, the paper's time step
+
+double Param(const FigureWalk& w, const char* name) { return w.summary["course_params"][name]; }
+
+std::string Holds(bool b) { return b ? "holds" : "fails"; }
+
+std::vector<Panel> Rough(FigureContext& c) {
+  experiment::TrialParams p = WalkParams(c, "rough", 300.0);
+  const FigureWalk first = RunWalk(c, p, "fig6", "rough", false);
+  const double dt = p.sim.control_period;
+  const double leave = first.result.traverse_time_s;
+  Panel cross, err;
+  cross.id = "fig6-leave";
+  cross.title = "leaving the rough patch";
+  cross.paper = "with tetrapod gait the robot overcomes the rough terrain after about 4000 time "
+                "steps and walks on on flat ground";
+  err.id = "fig6-error";
+  err.title = "accumulated errors on the patch and after it";
+  err.paper = "on the rough surface the contact differs from the prediction and the errors "
+              "accumulate between swing and stance; on the flat ground after it the accumulated "
+              "error is zero, as the prediction matches the contact";
+  if (!first.result.success) {
+    cross.measured = "the robot did not leave the patch in 300 s (seed 1): " + first.result.reason;
+    cross.reason = "no crossing to compare";
+    err.measured = cross.measured;
+    err.reason = cross.reason;
+    return {cross, err};
+  }
+  p.stop_at_goal = false;
+  p.duration = leave + kAfterRough;
+  const FigureWalk w = RunWalk(c, p, "fig6", "rough", true);
+  const long leave_tick = std::lround(leave / dt);
+  double on = 0, off = 0;
+  long n_on = 0, n_off = 0;
+  for (const auto leg : kLegNames) {
+    const auto s = SeriesColumn(w.result, "search_" + std::string(leg));
+    const auto e = SeriesColumn(w.result, "elevate_" + std::string(leg));
+    for (std::size_t t = 1; t < s.size(); ++t) {
+      const double a = std::fabs(s[t]) + std::fabs(e[t]);
+      if (static_cast<long>(t) < leave_tick) on += a, ++n_on;
+      if (static_cast<long>(t) > leave_tick + std::lround(2.0 / dt)) off += a, ++n_off;
+    }
+  }
+  on /= std::max(1L, n_on);
+  off /= std::max(1L, n_off);
+  cross.numbers = {{"leave_tick", leave_tick},
+                   {"leave_time_s", leave},
+                   {"paper_tick", 4000},
+                   {"seed", 1}};
+  cross.measured = Format("left the patch (the goal line 0.3 m beyond its border) at tick %ld "
+                          "(%.1f s at %.4f s per tick); the paper: about 4000 ticks (%.0f s at "
+                          "%.3f s)",
+                          leave_tick, leave, dt, 4000 * kPaperTick, kPaperTick);
+  const double ratio = leave_tick / 4000.0;
+  cross.verdict = ratio >= 0.5 && ratio <= 1.5 ? Verdict::kReproduced : Verdict::kPartly;
+  cross.reason = Format("the robot leaves the patch; criterion for the time: within 50 %% of "
+                        "4000 ticks (%s). The patch is sarnwalk's rebuilding of the authors' "
+                        "terrain; one seed here, the counts over seeds are in the behaviours "
+                        "table",
+                        Holds(ratio >= 0.5 && ratio <= 1.5).c_str());
+  err.numbers = {{"mean_abs_accumulators_on_patch", on},
+                 {"mean_abs_accumulators_after", off},
+                 {"ratio", on > 0 ? off / on : 0.0}};
+  err.measured = Format("mean S + |E| over legs: %.3f on the patch, %.3f on the flat floor from "
+                        "2 s after leaving (%.0f %%)",
+                        on, off, on > 0 ? 100 * off / on : 0.0);
+  err.verdict = off <= 0.1 * on ? Verdict::kReproduced
+                : off < on      ? Verdict::kPartly
+                                : Verdict::kNotReproduced;
+  err.reason = Format("criterion: the accumulated error after leaving below 10 %% of that on "
+                      "the patch (%s)",
+                      Holds(off <= 0.1 * on).c_str());
+  std::vector<Frame> frames;
+  for (int k = 0; k < 4; ++k) {
+    frames.push_back({(0.05 + 0.3 * k) * leave, std::to_string(k + 1) + ": on the patch"});
+  }
+  frames.push_back({leave + 0.6 * kAfterRough, "5: flat ground"});
+  RenderWalk(c, p, "fig6", "rough", frames, false);
+  cross.images = {"fig6/rough_frames.png"};
+  err.images = {"fig6/fig6.png"};
+  return {cross, err};
+}
+
+struct Crossing {
+  long up = -1, down = -1, normal = -1;
+  double x = 0;            // body x at the start
+  double max_deg = -1e9;  // highest backbone angle, deg
+};
+
+std::vector<Crossing> Crossings(const FigureWalk& w, int t_up, int t_down) {
+  const auto k = SeriesColumn(w.result, "gap_counter");
+  const auto x = SeriesColumn(w.result, "x");
+  const auto bj = SeriesColumn(w.result, "angle_BJ");
+  std::vector<Crossing> out;
+  for (std::size_t t = 1; t < k.size(); ++t) {
+    if (k[t] == 1 && k[t - 1] == 0) out.push_back({static_cast<long>(t), -1, -1, x[t]});
+    if (out.empty()) continue;
+    if (k[t] == t_up + 1) out.back().down = static_cast<long>(t);
+    if (k[t] == t_down + 1) out.back().normal = static_cast<long>(t);
+    if (k[t] > 0) out.back().max_deg = std::max(out.back().max_deg, kBackboneDeg * bj[t]);
+  }
+  return out;
+}
+
+std::vector<Panel> Gap(FigureContext& c) {
+  experiment::TrialParams p = WalkParams(c, "gap", 300.0);
+  const FigureWalk w = RunWalk(c, p, "fig7", "gap", true);
+  const auto all = Crossings(w, p.gap.t_up, p.gap.t_down);
+  const double gap1_far = Param(w, "approach") + Param(w, "width");
+  const Crossing none;
+  const Crossing& first = all.empty() ? none : all.front();
+  const Crossing* second = nullptr;
+  for (const auto& cr : all) {
+    if (!second && cr.x > w.result.series.rows[0][1] + gap1_far) second = &cr;
+  }
+  Panel cross, timing;
+  cross.id = "fig7-crossing";
+  cross.title = "crossing the 15 cm and the 11 cm gap";
+  cross.paper = "with the caterpillar gait the robot crosses a 15 cm gap and then an 11 cm gap; "
+                "for the smaller gap the backbone rises less";
+  const bool smaller = second && second->max_deg < first.max_deg;
+  cross.numbers = {{"success", w.result.success},
+                   {"traverse_time_s", Num(w.result.traverse_time_s)},
+                   {"crossings", all.size()},
+                   {"max_backbone_deg_gap1", Num(first.max_deg)},
+                   {"max_backbone_deg_gap2", Num(second ? second->max_deg : NAN)}};
+  cross.measured =
+      Format("%s (seed 1, %.1f s); %zu backbone crossings; highest backbone angle %.1f deg at "
+             "the first gap, %.1f deg at the second",
+             w.result.success ? "crossed both gaps" : ("failed: " + w.result.reason).c_str(),
+             w.result.traverse_time_s, all.size(), first.max_deg,
+             second ? second->max_deg : NAN);
+  cross.verdict = w.result.success && smaller ? Verdict::kReproduced
+                  : w.result.success          ? Verdict::kPartly
+                                              : Verdict::kNotReproduced;
+  cross.reason = "criteria: both gaps crossed (" + Holds(w.result.success) +
+                 "); a lower backbone peak at the smaller gap (" + Holds(smaller) +
+                 "). The counts over seeds, and the control condition, are in the behaviours "
+                 "table";
+  timing.id = "fig7-timing";
+  timing.title = "backbone timing";
+  timing.paper = "the backbone tilts up step by step at about 680-850 ticks, is moved down at "
+                 "about 850, back to normal (-2 deg) at about 900; the second gap at about 2100";
+  const long up = first.down - first.up, down = first.normal - first.down;
+  const long interval = second ? second->up - first.up : -1;
+  timing.numbers = {{"up_tick", first.up},
+                    {"down_tick", first.down},
+                    {"normal_tick", first.normal},
+                    {"second_up_tick", second ? second->up : -1},
+                    {"up_ticks", up},
+                    {"down_ticks", down},
+                    {"gap_to_gap_ticks", interval},
+                    {"paper_up_ticks", 170},
+                    {"paper_down_ticks", 50},
+                    {"paper_gap_to_gap_ticks", 1420}};
+  timing.measured = Format("up at tick %ld, down at %ld, normal at %ld; second gap at %ld: up for "
+                           "%ld ticks (paper about 170), down for %ld (paper about 50), %ld "
+                           "ticks from gap to gap (paper about 1420)",
+                           first.up, first.down, first.normal, second ? second->up : -1L, up,
+                           down, interval);
+  const auto near = [](double v, double paper) { return v > 0.7 * paper && v < 1.3 * paper; };
+  const int held = near(up, 170) + near(down, 50) + near(interval, 1420);
+  timing.verdict = held == 3 ? Verdict::kReproduced
+                   : held > 0 ? Verdict::kPartly
+                              : Verdict::kNotReproduced;
+  timing.reason = Format("criteria: each duration within 30 %% of the paper's (up %s, down %s, "
+                         "gap to gap %s). The durations are the gap controller's time-outs "
+                         "(t_up %d, t_down %d ticks), counted from the start of the crossing on "
+                         "every tick; the paper's platforms and distances are not given, so the "
+                         "absolute ticks are not comparable",
+                         Holds(near(up, 170)).c_str(), Holds(near(down, 50)).c_str(),
+                         Holds(near(interval, 1420)).c_str(), p.gap.t_up, p.gap.t_down);
+  const double dt = p.sim.control_period;
+  std::vector<Frame> frames = {{std::max(0.0, (first.up - 60) * dt), "1: approach"},
+                               {(first.up + 60) * dt, "2: backbone up"},
+                               {(first.down + 10) * dt, "3: backbone down"},
+                               {(first.normal + 60) * dt, "4: normal"}};
+  if (second) frames.push_back({(second->up + 60) * dt, "5: second gap"});
+  p.duration = std::max(p.duration, frames.back().time_s + 1.0);
+  const std::string video = RenderWalk(c, p, "fig7", "gap", frames, !c.quick(), sim::kSideView);
+  cross.images = {"fig7/gap_frames.png"};
+  timing.images = {"fig7/fig7.png"};
+  if (!video.empty()) cross.videos = {video};
+  return {cross, timing};
+}
+
+Panel Climb(FigureContext& c, const std::string& course, const std::string& paper) {
+  experiment::TrialParams p = WalkParams(c, course, 300.0);
+  const FigureWalk w = RunWalk(c, p, "fig8", course, true);
+  const auto bj = SeriesColumn(w.result, "angle_BJ");
+  const double normal = kBackboneDeg * bj[1];
+  double hi = -1e9, lo = 1e9;
+  for (double v : bj) hi = std::max(hi, kBackboneDeg * v), lo = std::min(lo, kBackboneDeg * v);
+  Panel panel;
+  panel.id = "fig8-" + course;
+  panel.title = course == "obstacle" ? "climbing the 15 cm obstacle" : "climbing the stairs";
+  panel.paper = paper;
+  panel.numbers = {{"success", w.result.success},
+                   {"traverse_time_s", Num(w.result.traverse_time_s)},
+                   {"backbone_max_deg", hi},
+                   {"backbone_min_deg", lo},
+                   {"backbone_start_deg", normal}};
+  panel.measured = Format("%s (seed 1, %.1f s); backbone between %.1f and %.1f deg (%.1f at the "
+                          "start)",
+                          w.result.success ? "climbed" : ("failed: " + w.result.reason).c_str(),
+                          w.result.traverse_time_s, lo, hi, normal);
+  const bool tilts = hi > normal + 5.0 && lo < normal - 2.0;
+  panel.verdict = w.result.success && tilts ? Verdict::kReproduced
+                  : w.result.success        ? Verdict::kPartly
+                                            : Verdict::kNotReproduced;
+  panel.reason = "criteria: the course climbed (" + Holds(w.result.success) +
+                 "); the backbone tilts up by more than 5 deg and down by more than 2 deg (" +
+                 Holds(tilts) + "). One seed here; the counts over seeds are in the behaviours "
+                                "table";
+  const double end = w.result.success ? w.result.traverse_time_s : w.result.sim_time_s;
+  std::vector<Frame> frames;
+  for (int k = 0; k < 5; ++k) {
+    frames.push_back({(0.1 + 0.2 * k) * end, std::to_string(k + 1)});
+  }
+  RenderWalk(c, p, "fig8", course, frames, false, sim::kSideView);
+  panel.images = {"fig8/" + course + "_frames.png", "fig8/" + course + ".png"};
+  return panel;
+}
+
+}  // namespace
+
+std::vector<Panel> RoughFigure(FigureContext& c) { return Rough(c); }
+std::vector<Panel> GapFigure(FigureContext& c) { return Gap(c); }
+
+std::vector<Panel> ClimbFigure(FigureContext& c) {
+  return {Climb(c, "obstacle",
+                "with the wave gait the robot detects the 15 cm obstacle with its range "
+                "sensors, tilts the backbone up and back, moves it down when the front feet "
+                "lose contact, and surmounts the obstacle (86 % of its leg length)"),
+          Climb(c, "stairs",
+                "with the wave gait and the reactive backbone control the robot climbs a flight "
+                "of stairs")};
+}
+
+}  // namespace sarnwalk::reproduce

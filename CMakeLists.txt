@@ -130,6 +130,18 @@ add_test(NAME Install.RunsFromAnyFolder
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.RunsFromAnyFolder PROPERTIES LABELS install)
 
+# the report page (tools/report/) on a fixture made at test time (tests/report/report_page_test.sh);
+# system Python and Debian's chromium, both from scripts/install-deps.sh
+foreach(_pair PagePassesCheck:passes CheckFailsOnMissingImage:missing-image
+              CheckFailsOnBlankImage:blank-image PageRefusesBadVerdict:bad-verdict)
+  string(REPLACE ":" ";" _pair ${_pair})
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _case)
+  add_test(NAME Report.${_name}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/report_page_test.sh ${_case})
+  set_tests_properties(Report.${_name} PROPERTIES LABELS report TIMEOUT 120)
+endforeach()
+
 # Benchmarks: bench/*_bench.cc -> one Google Benchmark executable each.
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*_bench.cc)
 foreach(b ${_benches})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs what sarnwalk needs to build, test and render, only what is missing:
+# Installs what sarnwalk needs to build, test, render and check its report, only what is missing:
 #   1. the Debian 12 packages below;
 #   2. the project's Python virtual environment .venv/ with the exact versions of
 #      scripts/requirements.txt (MuJoCo's official package among them: the C++ core links its
@@ -16,6 +16,9 @@ packages=(
   liblodepng-dev libosmesa6-dev
   ffmpeg python3-matplotlib python3-venv clang-format
   clang libclang-rt-14-dev
+  # the report page's check (tools/report/check_page.py): a headless browser, and scipy for the
+  # empty-image test (numpy and PIL come with python3-matplotlib)
+  chromium python3-scipy
 )
 
 missing=()

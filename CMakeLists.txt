@@ -87,6 +87,8 @@ install(DIRECTORY models configs DESTINATION share/sarnwalk)
 install(PROGRAMS tools/plot_experiment.py tools/plot_training.py tools/model_file.py
         tools/load_series.py
         DESTINATION share/sarnwalk/tools)
+install(PROGRAMS tools/report/plots.py tools/report/page.py tools/report/check_page.py
+        DESTINATION share/sarnwalk/tools/report)
 
 # Tests: tests/<module>/*_test.cc -> one executable per module, discovered by CTest.
 enable_testing()
@@ -101,7 +103,8 @@ set(_deps_forward_model sarnwalk_forward_model sarnwalk_io)
 set(_deps_control sarnwalk_control sarnwalk_io)
 set(_deps_experiment sarnwalk_experiment)
 set(_deps_cli sarnwalk_experiment)
-foreach(mod common neural reservoir forward_model control sim io experiment cli)
+set(_deps_reproduce sarnwalk_reproduce)
+foreach(mod common neural reservoir forward_model control sim io experiment reproduce cli)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${mod}/*_test.cc)
   if(_tests)
     add_executable(${mod}_tests ${_tests})
@@ -141,6 +144,16 @@ foreach(_pair PagePassesCheck:passes CheckFailsOnMissingImage:missing-image
   add_test(NAME Report.${_name}
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/report_page_test.sh ${_case})
   set_tests_properties(Report.${_name} PROPERTIES LABELS report TIMEOUT 120)
+endforeach()
+# `sarnwalk reproduce` end to end on a few figures (tests/report/reproduce_test.sh)
+foreach(_pair ReproducedPageLoads:page SameReportForAnyJobs:jobs RefusesBadInput:bad-input)
+  string(REPLACE ":" ";" _pair ${_pair})
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _case)
+  add_test(NAME Report.${_name}
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/reproduce_test.sh
+                   ${CMAKE_BINARY_DIR}/sarnwalk ${_case})
+  set_tests_properties(Report.${_name} PROPERTIES LABELS report TIMEOUT 300)
 endforeach()
 
 # Benchmarks: bench/*_bench.cc -> one Google Benchmark executable each.

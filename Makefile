@@ -20,9 +20,9 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: see README.md.
+# The main job: the reproduction report of every figure (README.md); prints where the report is.
 run: build
-	@bash tools/main-job.sh $(BUILD)/sarnwalk $(OUT)
+	$(BUILD)/sarnwalk reproduce --out $(OUT)/report
 
 # Builds and runs the whole test suite; prints CTest's summary; non-zero on any failure.
 test: build

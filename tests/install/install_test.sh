@@ -11,6 +11,7 @@ cmake --install "$build" --prefix "$prefix" > /dev/null
 test -x "$prefix/bin/sarnwalk"
 test -f "$prefix/share/sarnwalk/models/amos2.xml"
 test -f "$prefix/share/sarnwalk/tools/plot_experiment.py"
+for tool in plots page check_page; do test -f "$prefix/share/sarnwalk/tools/report/$tool.py"; done
 cd "$work"
 "$prefix/bin/sarnwalk" --version
 "$prefix/bin/sarnwalk" courses > /dev/null

@@ -145,7 +145,7 @@ std::vector<Panel> ElasticFigure(FigureContext& c) {
   const auto counts = Count(RunNamed(c, "fig9", "elastic-terrain", trials));
   WriteCounts(c, "fig9", counts);
   Panel p;
-  p.id = "fig9";
+  p.id = "fig9-time";
   p.title = "success time on uneven terrain of elasticity 1, 5 and 10";
   p.paper = "over 10 trials per surface, the reservoir forward model crosses the uneven terrain "
             "about 25 % faster on average than the adaptive-neuron forward model";

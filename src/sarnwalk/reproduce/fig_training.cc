@@ -87,7 +87,7 @@ Panel WeightsPanel(FigureContext& c) {
   if (result.status != "ok") throw UserError("fig4: training failed: " + result.reason);
   WriteTable(c, "fig4", "weights.csv", t);
   Panel panel;
-  panel.id = "fig4";
+  panel.id = "fig4-weights";
   panel.title = "readout weights of R0 to z1, z2, z3 while the gait changes";
   panel.paper = "the weights to each gait's readout converge very quickly within the gait's "
                 "block (no significant change of their norm); readouts of gaits not trained yet "

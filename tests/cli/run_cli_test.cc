@@ -232,5 +232,28 @@ TEST(RunCli, AVideoNameStartingWithADashIsAFile) {
   std::filesystem::remove_all(dir);
 }
 
+// live plots: a bad signal name is refused before the trial runs, naming it and listing the
+// columns, and nothing is written; the option needs a video or snapshots; a good one draws.
+TEST(RunCli, VideoPlotRefusesABadSignalAndNeedsAVideo) {
+  const auto dir = std::filesystem::temp_directory_path() / "sarnwalk_run_cli_video_plot";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto r = RunCli("run flat --duration 0.5 --width 160 --height 120 --video " +
+                  (dir / "v.mp4").string() + " --out " + (dir / "out").string() +
+                  " --video-plot cmd_TR0,no_such_signal");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'no_such_signal'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time_s, x, y"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  r = RunCli("run flat --duration 0.5 --video-plot cmd_TR0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("give --video or --snapshots"), std::string::npos) << r.err;
+  r = RunCli("run flat --duration 0.5 --width 160 --height 120 --video " +
+             (dir / "v.mp4").string() + " --video-plot cmd_TR0+cmd_CR0 --video-plot z");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(std::filesystem::file_size(dir / "v.mp4"), 0u);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace sarnwalk

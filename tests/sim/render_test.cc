@@ -1,14 +1,15 @@
 // Offscreen rendering: a frame of the standing robot is a real image, PNGs and MP4s are written
 // whole (and only then).
-#include <filesystem>
-#include <set>
+#include "sarnwalk/sim/render.h"
 
 #include <gtest/gtest.h>
 #include <lodepng.h>
 
+#include <filesystem>
+#include <set>
+
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/sim/joints.h"
-#include "sarnwalk/sim/render.h"
 #include "sarnwalk/sim/simulation.h"
 #include "sim/sim_test_util.h"
 
@@ -45,7 +46,8 @@ TEST_F(RenderTest, FrameIsANonTrivialImage) {
   const auto& rgb = renderer_->Render(sim_->data(), sim_->rear_body_id(), kThreeQuarterView, "t=0");
   ASSERT_EQ(rgb.size(), size_t{kWidth} * kHeight * 3);
   std::set<int> colours;
-  for (size_t i = 0; i < rgb.size(); i += 3) colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
+  for (size_t i = 0; i < rgb.size(); i += 3)
+    colours.insert(rgb[i] << 16 | rgb[i + 1] << 8 | rgb[i + 2]);
   EXPECT_GT(colours.size(), 100u);
   // the robot is in the middle of the view: the centre pixel differs from the top-left corner (sky)
   const size_t centre = (size_t{kHeight} / 2 * kWidth + kWidth / 2) * 3;
@@ -64,7 +66,8 @@ TEST_F(RenderTest, WritesAPng) {
   EXPECT_EQ(lodepng::decode(decoded, w, h, png.string(), LCT_RGB, 8), 0u);
   EXPECT_EQ(w, unsigned{kWidth});
   EXPECT_EQ(h, unsigned{kHeight});
-  EXPECT_THROW(WritePng(dir / "bad.png", std::vector<std::uint8_t>(10), kWidth, kHeight), UserError);
+  EXPECT_THROW(WritePng(dir / "bad.png", std::vector<std::uint8_t>(10), kWidth, kHeight),
+               UserError);
   fs::remove_all(dir);
 }
 
@@ -90,6 +93,36 @@ TEST_F(RenderTest, WritesAnMp4OnlyWhenFinished) {
   EXPECT_FALSE(fs::exists(abandoned));
   EXPECT_FALSE(fs::exists(abandoned.string() + ".tmp"));
   fs::remove_all(dir);
+}
+
+// the plots are drawn over the bottom band only, and what they draw follows the data.
+TEST_F(RenderTest, PlotsDrawTheirDataInTheBottomBand) {
+  const auto frame = [&](const std::vector<PlotPanel>& plots) {
+    return renderer_->Render(sim_->data(), sim_->rear_body_id(), kThreeQuarterView, "", plots);
+  };
+  const auto line = [](bool rising) {
+    PlotLine l{.name = rising ? "rising" : "falling"};
+    for (int i = 0; i <= 100; ++i) {
+      l.x.push_back(0.1f * i);
+      l.y.push_back(rising ? 0.01f * i : 1.0f - 0.01f * i);
+    }
+    return std::vector<PlotPanel>{{.lines = {l}, .x_min = 0, .x_max = 10}};
+  };
+  const std::vector<std::uint8_t> scene = frame({}), rising = frame(line(true)),
+                                  falling = frame(line(false));
+  const size_t band_start = size_t{kWidth} * 3 * (kHeight - kHeight * 3 / 10);
+  const auto band = [&](const std::vector<std::uint8_t>& rgb) {
+    return std::vector<std::uint8_t>(rgb.begin() + band_start, rgb.end());
+  };
+  const auto above = [&](const std::vector<std::uint8_t>& rgb) {
+    return std::vector<std::uint8_t>(rgb.begin(), rgb.begin() + band_start - size_t{kWidth} * 3);
+  };
+  EXPECT_EQ(above(rising), above(scene));  // the scene above the band is untouched
+  EXPECT_NE(band(rising), band(scene));
+  EXPECT_NE(band(rising), band(falling));
+  EXPECT_EQ(frame({}), scene);  // without plots the band is the scene again
+  PlotPanel crowded{.lines = std::vector<PlotLine>(kMaxPlotLines + 1)};
+  EXPECT_THROW(frame({crowded}), UserError);
 }
 
 TEST(Renderer, RejectsAnImageLargerThanTheOffscreenBuffer) {

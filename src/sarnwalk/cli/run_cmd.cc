@@ -37,6 +37,8 @@ struct RunArgs {
   std::string snapshots;
   std::string snapshot_times;
   double snapshot_every = 0.0;
+  std::vector<std::string> video_plot;
+  double video_plot_window = experiment::RecordingParams{}.plot_window;
   int width = 640, height = 480;
   std::string view = "three-quarter";
   std::string robot = "models/amos2.xml";
@@ -70,6 +72,10 @@ void Run(const RunArgs& args, Context& ctx) {
   io::Configure(p, args.config.file, EffectiveSets(args.config));
   if (ShowConfig(args.config, p)) return;
   if (!args.out.empty()) io::RequireCreatableDirectory(args.out);
+  if (!args.video_plot.empty() && args.video.empty() && args.snapshots.empty()) {
+    throw UserError(
+        "--video-plot draws into the video or the snapshots: give --video or --snapshots");
+  }
   p.course = args.course;
   p.course_params = args.params;
   p.record_series = !args.out.empty();
@@ -94,7 +100,9 @@ void Run(const RunArgs& args, Context& ctx) {
              : args.view == "front" ? sim::kFrontView
                                     : sim::kThreeQuarterView;
   rec.label = p.course + " / " + p.controller + " / " + trial.gait();
-  experiment::TrialRecorder recorder(rec);
+  rec.plot_signals = args.video_plot;
+  rec.plot_window = args.video_plot_window;
+  experiment::TrialRecorder recorder(rec, trial);
 
   experiment::TrialHooks hooks;
   const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -104,8 +112,7 @@ void Run(const RunArgs& args, Context& ctx) {
       std::fflush(stderr);
     };
   }
-  if (recorder.active())
-    hooks.on_tick = [&recorder](const sim::Simulation& s) { recorder.OnTick(s); };
+  recorder.Attach(hooks);
   const experiment::TrialResult result = experiment::RunTrial(trial, robot_xml, hooks);
   if (tty) std::fprintf(stderr, "\n");
   for (const auto& path : recorder.Finish()) std::cerr << "wrote " << path.string() << "\n";
@@ -176,6 +183,15 @@ void AddRunCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--snapshots", args->snapshots, "folder for PNG snapshots");
   sub->add_option("--snapshot-times", args->snapshot_times, "snapshot times, s, e.g. 1,5,10");
   sub->add_option("--snapshot-every", args->snapshot_every, "a snapshot every S seconds (0 = off)")
+      ->capture_default_str();
+  auto* plot = sub->add_option("--video-plot", args->video_plot,
+                               "live plots in the video and snapshots: series columns (as in "
+                               "--out's columns.csv), one panel each, a+b on one panel; e.g. "
+                               "rf_R0+fc_R0,S_R0 (repeatable, at most 4 panels)")
+                   ->delimiter(',');
+  sub->add_option("--video-plot-window", args->video_plot_window,
+                  "seconds of history the live plots show, (0, 600]")
+      ->needs(plot)
       ->capture_default_str();
   sub->add_option("--width", args->width, "image width, pixels")
       ->transform(DecimalInteger(1, 100000))  // the renderer checks the model's offscreen size

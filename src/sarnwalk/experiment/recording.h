@@ -1,12 +1,19 @@
 #pragma once
 // Pictures of a running trial: an MP4 from a camera that follows the robot, and PNG snapshots at
-// chosen times. Plugs into TrialHooks::on_tick (trial.h); the drawing itself is sim/render.h.
-// The renderer is created at the first tick (it needs the compiled model) on the trial's thread.
+// chosen times, optionally with live plots of chosen series columns over the last plot_window
+// seconds in a band along the bottom (sim/render.h PlotPanel). Plugs into TrialHooks (trial.h:
+// on_tick renders, on_row feeds the plots); the drawing itself is sim/render.h. The renderer is
+// created at the first tick (it needs the compiled model) on the trial's thread.
+//
+// Use: TrialRecorder recorder(params, trial); recorder.Attach(hooks); RunTrial(trial, xml, hooks);
+// recorder.Finish().
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sarnwalk/experiment/trial.h"
 #include "sarnwalk/sim/render.h"
 #include "sarnwalk/sim/simulation.h"
 
@@ -22,14 +29,29 @@ struct RecordingParams {
   int video_every = 1;                 // render every n-th control tick into the video
   std::string label;                   // overlay text (course, gait)
   sim::CameraView view = sim::kThreeQuarterView;
+  // live plots, one panel per entry, side by side: a series column ("S_R0"; the names of
+  // SeriesColumns, as in --out's columns.csv) or several on one panel joined by '+'
+  // ("rf_R0+fc_R0"); at most kMaxPlotPanels panels of sim::kMaxPlotLines columns. Empty = none.
+  std::vector<std::string> plot_signals;
+  double plot_window = 10.0;  // s of history the plots show, (0, 600]
 };
+
+inline constexpr int kMaxPlotPanels = 4;
 
 class TrialRecorder {
  public:
-  // checks the parameters (UserError for a bad size or negative time); nothing is opened yet.
-  explicit TrialRecorder(RecordingParams params);
+  // checks the parameters for `trial` (UserError for a bad size, a negative time, a bad plot
+  // window, or a plot signal that is not one of the trial's series columns: names it and lists
+  // them); nothing is opened yet. With plot signals it makes the trial's controller once
+  // (SeriesColumns: a trial that needs forward models must have them).
+  TrialRecorder(RecordingParams params, const ResolvedTrial& trial);
   ~TrialRecorder();
 
+  // sets hooks.on_tick (and hooks.on_row if there are plots) to this recorder, if active(); the
+  // recorder must outlive the trial.
+  void Attach(TrialHooks& hooks);
+  // keeps the plotted columns of a row (TrialHooks::on_row).
+  void OnRow(const std::vector<std::string>& columns, const std::vector<double>& row);
   // renders what this tick needs (a video frame, a snapshot).
   void OnTick(const sim::Simulation& sim);
   // closes the video (renamed into place) and returns the files written.
@@ -38,7 +60,17 @@ class TrialRecorder {
   bool active() const { return !params_.video.empty() || !params_.snapshot_dir.empty(); }
 
  private:
+  void CheckPlots(const ResolvedTrial& trial);
+  const std::vector<sim::PlotPanel>& Plots(double now);
+
   RecordingParams params_;
+  // the plots: per panel the column indices of its lines; the history of the window
+  size_t column_count_ = 0;
+  int time_column_ = 0;
+  std::vector<std::vector<int>> plot_columns_;
+  std::deque<double> plot_times_;
+  std::vector<std::deque<float>> plot_values_;  // per plotted column, in panel order
+  std::vector<sim::PlotPanel> panels_;
   std::unique_ptr<sim::Renderer> renderer_;
   std::unique_ptr<sim::VideoWriter> video_;
   std::vector<double> pending_;  // snapshot times not yet taken, ascending

@@ -110,6 +110,15 @@ std::string CsvField(std::string_view text) {
   return out + "\"";
 }
 
+// throws UserError if `trial` needs forward models and has none.
+void RequireModels(const ResolvedTrial& trial) {
+  if (trial.needs_models() && trial.controller.forward_models == nullptr) {
+    throw UserError(
+        "the adaptive controller needs trained forward models (--model FILE), or "
+        "--forward-model none for the control condition");
+  }
+}
+
 // the course's start pose moved back and turned by the seeded amounts (trial.h, start pose).
 sim::CourseWorld PlaceStart(const sim::CourseWorld& world, const TrialParams& p) {
   constexpr std::uint64_t kStartStream = 0x5354415254ULL;  // "START": not the terrain's draws
@@ -145,6 +154,8 @@ class TrialRun {
   TrialMetrics metrics_;
   const FallRule fall_;
   TrialResult r_;
+  const bool rows_;  // the series' rows are computed (kept, or given to hooks_.on_row)
+  std::vector<std::string> columns_;
   std::vector<double> sinks_, row_;
 };
 
@@ -159,15 +170,20 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
       max_ticks_(std::lround(p_.duration / p_.sim.control_period)),
       frame_(sim_.Reset()),  // a new controller is already reset (control/controller.h)
       metrics_(frame_),
-      fall_(p_.fall_tilt_deg, p_.fall_drop, frame_.body_position[2], world_.drop_allowance) {
+      fall_(p_.fall_tilt_deg, p_.fall_drop, frame_.body_position[2], world_.drop_allowance),
+      rows_(p_.record_series || hooks_.on_row) {
   r_.goal_x_m = world_.goal_x;
   r_.traverse_time_s = kNaN;
   r_.fall_time_s = kNaN;
-  if (p_.record_series) {
-    r_.series_dictionary = SeriesDictionary(*controller_);
-    for (const auto& c : r_.series_dictionary) r_.series.columns.push_back(c.name);
-    row_.reserve(r_.series.columns.size());
-    r_.series.rows.reserve(static_cast<size_t>(max_ticks_ + 1));
+  if (rows_) {
+    std::vector<control::SignalInfo> dictionary = SeriesDictionary(*controller_);
+    for (const auto& c : dictionary) columns_.push_back(c.name);
+    row_.reserve(columns_.size());
+    if (p_.record_series) {
+      r_.series_dictionary = std::move(dictionary);
+      r_.series.columns = columns_;
+      r_.series.rows.reserve(static_cast<size_t>(max_ticks_ + 1));
+    }
     Record(sim_.command());
   }
   if (hooks_.on_tick) hooks_.on_tick(sim_);
@@ -177,7 +193,8 @@ void TrialRun::Record(const MotorCommand& command) {
   row_.clear();
   control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command}, row_);
   controller_->AppendSignals(row_);
-  r_.series.rows.push_back(row_);
+  if (p_.record_series) r_.series.rows.push_back(row_);
+  if (hooks_.on_row) hooks_.on_row(columns_, row_);
 }
 
 bool TrialRun::Tick() {
@@ -190,7 +207,7 @@ bool TrialRun::Tick() {
     return false;
   }
   ++r_.ticks;
-  if (p_.record_series) Record(command);
+  if (rows_) Record(command);
   sim_.FootPenetrations(sinks_);
   metrics_.AddTick(frame_, sinks_);
   if (hooks_.on_tick) hooks_.on_tick(sim_);
@@ -282,13 +299,17 @@ std::string DictionaryCsv(const std::vector<control::SignalInfo>& dictionary) {
   return out;
 }
 
+std::vector<std::string> SeriesColumns(const ResolvedTrial& trial) {
+  RequireModels(trial);
+  const auto controller = control::MakeController(trial.params.controller, trial.controller);
+  std::vector<std::string> names;
+  for (const auto& c : SeriesDictionary(*controller)) names.push_back(c.name);
+  return names;
+}
+
 TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,
                      const TrialHooks& hooks) {
-  if (trial.needs_models() && trial.controller.forward_models == nullptr) {
-    throw UserError(
-        "the adaptive controller needs trained forward models (--model FILE), or "
-        "--forward-model none for the control condition");
-  }
+  RequireModels(trial);
   const auto wall_start = std::chrono::steady_clock::now();
   TrialRun run(trial, robot_xml, hooks);
   while (run.Tick()) {

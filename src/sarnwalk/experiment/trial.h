@@ -146,6 +146,11 @@ struct TrialHooks {
   long progress_every = 100;
   // after the reset and after every control tick (for rendering).
   std::function<void(const sim::Simulation&)> on_tick;
+  // the tick's row of the time series (values in the order of `columns`, the names of
+  // SeriesDictionary, the same object on every call), just before each on_tick. Setting it makes
+  // the trial compute the rows even if it does not keep them (record_series false).
+  std::function<void(const std::vector<std::string>& columns, const std::vector<double>& row)>
+      on_row;
 };
 
 // runs a resolved trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError
@@ -162,6 +167,10 @@ TrialResult RunTrial(const TrialParams& params, const std::string& robot_xml,
 // Row 0 is the start (the reset controller, the standing robot); row t the sensors after tick t's
 // command and the signals the controller computed in tick t (from the sensors of row t - 1).
 std::vector<control::SignalInfo> SeriesDictionary(const control::Controller& controller);
+// the names of the series columns of `trial` (SeriesDictionary of its controller). Makes the
+// controller (with its pre-roll): the columns of the reflex rule depend on the forward models'
+// kind, so a trial that needs forward models must have them (UserError otherwise, as RunTrial).
+std::vector<std::string> SeriesColumns(const ResolvedTrial& trial);
 // the dictionary as CSV text: a header name,unit,meaning,symbol and one line per column.
 std::string DictionaryCsv(const std::vector<control::SignalInfo>& dictionary);
 

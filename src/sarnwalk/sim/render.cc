@@ -9,10 +9,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <mutex>
+#include <tuple>
+#include <utility>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/io/files.h"
@@ -40,6 +44,118 @@ class GlContext {
   OSMesaContext context_ = nullptr;
 };
 
+constexpr int kMaxFigurePoints = mjMAXLINEPNT - 1;
+
+// `text` into a fixed-size field of mjvFigure, cut to fit.
+template <size_t N>
+void CopyText(char (&field)[N], const std::string& text) {
+  std::snprintf(field, N, "%s", text.c_str());
+}
+
+// the y-axis range of `panel` and its number of grid lines. The range: the values' range, padded
+// (render.h, PlotPanel), then widened to whole multiples of the power of ten below its span, until
+// stable: mjr_figure widens a range so itself (seen with MuJoCo 4.0.1), and a range it leaves
+// alone keeps the grid lines on round values. The grid: 3 to 6 lines on a 1-2-2.5-5 step.
+struct YAxis {
+  float lo, hi;
+  int grid;
+};
+YAxis FitY(const PlotPanel& panel) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const PlotLine& line : panel.lines) {
+    for (float y : line.y) {
+      if (!std::isfinite(y)) continue;
+      lo = std::min<double>(lo, y);
+      hi = std::max<double>(hi, y);
+    }
+  }
+  if (!(lo <= hi)) lo = hi = 0.0;  // no finite value
+  const double pad = hi - lo < 1e-6 * std::max(1.0, std::abs(hi)) ? 0.5 : 0.1 * (hi - lo);
+  lo -= pad;
+  hi += pad;
+  double decade = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    decade = std::pow(10.0, std::floor(std::log10(hi - lo)));
+    lo = std::floor(lo / decade + 1e-9) * decade;
+    hi = std::ceil(hi / decade - 1e-9) * decade;
+  }
+  const double span = hi - lo;
+  int grid = 3;
+  for (double m : {0.2, 0.25, 0.5, 1.0, 2.0, 5.0}) {
+    const double intervals = span / (m * decade);
+    if (std::abs(intervals - std::round(intervals)) < 1e-6 && intervals >= 2 && intervals <= 5) {
+      grid = static_cast<int>(std::lround(intervals)) + 1;
+      break;
+    }
+  }
+  return {static_cast<float>(lo), static_cast<float>(hi), grid};
+}
+
+// the x-axis range of `panel`: its own, or the lines' x range.
+std::pair<float, float> FitX(const PlotPanel& panel) {
+  if (panel.x_min < panel.x_max) return {panel.x_min, panel.x_max};
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (const PlotLine& line : panel.lines) {
+    if (line.x.empty()) continue;
+    lo = std::min(lo, line.x.front());
+    hi = std::max(hi, line.x.back());
+  }
+  if (!(lo < hi)) return {0.0f, 1.0f};
+  return {lo, hi};
+}
+
+// `fig` set up for `panel`: the style (dark translucent background, white text, coloured lines,
+// legend), the axis ranges and the points (every k-th of a line longer than MuJoCo's limit, the
+// last one always).
+void FillFigure(const PlotPanel& panel, mjvFigure& fig) {
+  if (panel.lines.size() > static_cast<size_t>(kMaxPlotLines)) {
+    throw UserError("plot '" + panel.title + "': at most " + std::to_string(kMaxPlotLines) +
+                    " lines, got " + std::to_string(panel.lines.size()));
+  }
+  mjv_defaultFigure(&fig);
+  fig.flg_legend = 1;
+  fig.flg_ticklabel[0] = 1;
+  fig.flg_ticklabel[1] = 1;
+  fig.flg_extend = 0;  // the ranges set here, not widened to the grid
+  fig.linewidth = 2.0f;
+  fig.gridsize[0] = 6;
+  const float figure_rgba[4] = {0.05f, 0.05f, 0.08f, 0.8f};
+  const float pane_rgba[4] = {0.12f, 0.12f, 0.16f, 0.8f};
+  const float legend_rgba[4] = {0.0f, 0.0f, 0.0f, 0.5f};
+  std::copy(figure_rgba, figure_rgba + 4, fig.figurergba);
+  std::copy(pane_rgba, pane_rgba + 4, fig.panergba);
+  std::copy(legend_rgba, legend_rgba + 4, fig.legendrgba);
+  std::fill(fig.gridrgb, fig.gridrgb + 3, 0.4f);
+  std::fill(fig.textrgb, fig.textrgb + 3, 1.0f);
+  CopyText(fig.xformat, "%.0f");
+  CopyText(fig.yformat, "%.2g");
+  CopyText(fig.minwidth, "-0.00");
+  CopyText(fig.title, panel.title);
+  CopyText(fig.xlabel, panel.x_label);
+  std::tie(fig.range[0][0], fig.range[0][1]) = FitX(panel);
+  const YAxis y = FitY(panel);
+  fig.range[1][0] = y.lo;
+  fig.range[1][1] = y.hi;
+  fig.gridsize[1] = y.grid;
+  for (size_t l = 0; l < panel.lines.size(); ++l) {
+    const PlotLine& line = panel.lines[l];
+    if (line.x.size() != line.y.size()) {
+      throw UserError("plot line '" + line.name + "': " + std::to_string(line.x.size()) +
+                      " x values but " + std::to_string(line.y.size()) + " y values");
+    }
+    CopyText(fig.linename[l], line.name);
+    std::copy(kPlotColours[l], kPlotColours[l] + 3, fig.linergb[l]);
+    const size_t n = line.x.size();
+    const size_t stride = (n + kMaxFigurePoints - 1) / kMaxFigurePoints;
+    int points = 0;
+    for (size_t i = n == 0 ? 0 : (n - 1) % stride; i < n; i += stride, ++points) {
+      fig.linedata[l][2 * points] = line.x[i];
+      fig.linedata[l][2 * points + 1] = line.y[i];
+    }
+    fig.linepnt[l] = points;
+  }
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -60,6 +176,7 @@ struct Renderer::Impl {
   mjvOption option;
   mjvCamera camera;
   std::vector<std::uint8_t> raw, rgb;
+  std::unique_ptr<mjvFigure> figure;  // ~0.8 MB: made at the first plot
 };
 
 Renderer::Renderer(const mjModel* model, int width, int height, const RenderOptions& options)
@@ -91,7 +208,8 @@ Renderer::~Renderer() = default;
 
 const std::vector<std::uint8_t>& Renderer::Render(const mjData* data, int track_body,
                                                   const CameraView& view,
-                                                  const std::string& overlay) {
+                                                  const std::string& overlay,
+                                                  const std::vector<PlotPanel>& plots) {
   Impl& r = *impl_;
   mjvCamera& cam = r.camera;
   cam.type = mjCAMERA_FREE;  // a free camera re-aimed at the body each frame: exact tracking
@@ -107,6 +225,16 @@ const std::vector<std::uint8_t>& Renderer::Render(const mjData* data, int track_
   mjr_render(viewport, &r.scene, &r.context);
   if (!overlay.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.c_str(), nullptr, &r.context);
+  }
+  if (!plots.empty()) {
+    if (!r.figure) r.figure = std::make_unique<mjvFigure>();
+    const int band = static_cast<int>(std::lround(kPlotBandFraction * height_));
+    const int panel_width = width_ / static_cast<int>(plots.size());
+    for (size_t i = 0; i < plots.size(); ++i) {
+      FillFigure(plots[i], *r.figure);
+      const mjrRect rect{static_cast<int>(i) * panel_width, 0, panel_width, band};
+      mjr_figure(rect, r.figure.get(), &r.context);
+    }
   }
   mjr_readPixels(r.raw.data(), nullptr, viewport, &r.context);
   const size_t row = static_cast<size_t>(width_) * 3;

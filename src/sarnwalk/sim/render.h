@@ -10,23 +10,25 @@
 // - The image size must not exceed the model's offscreen buffer (<visual><global offwidth
 //   offheight> in models/amos2.xml: 1280 x 720).
 // - Frames are RGB24, rows top to bottom (MuJoCo reads bottom-up; Render flips them).
-// - Files are written whole or not at all: PNGs through a temporary file and rename; a video goes to
-//   a temporary name that is renamed when ffmpeg exits cleanly and deleted otherwise.
+// - Live plots (PlotPanel) are MuJoCo's own 2D figures (mjvFigure, mjr_figure), drawn over the
+//   scene in a band along the bottom of the image, one panel per PlotPanel, side by side.
+// - Files are written whole or not at all: PNGs through a temporary file and rename; a video goes
+//   to a temporary name that is renamed when ffmpeg exits cleanly and deleted otherwise.
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <mujoco/mujoco.h>
-
 namespace sarnwalk::sim {
 
 struct CameraView {
-  double distance = 0.9;    // m, camera to the tracked point
-  double azimuth = 135.0;   // deg; 0 looks along +x (from behind), 90 from the robot's right side
+  double distance = 0.9;     // m, camera to the tracked point
+  double azimuth = 135.0;    // deg; 0 looks along +x (from behind), 90 from the robot's right side
   double elevation = -20.0;  // deg; negative looks down
-  double lookat_z = 0.0;    // m, added to the tracked point's height
+  double lookat_z = 0.0;     // m, added to the tracked point's height
 };
 
 // a few standard views.
@@ -41,6 +43,28 @@ struct RenderOptions {
   bool show_sites = false;     // draw sensor sites (group 3)
 };
 
+// one line of a plot: its legend name and its points (x[i], y[i]).
+struct PlotLine {
+  std::string name;
+  std::vector<float> x, y;  // same length; of a longer line about 1000 points are drawn, evenly
+};
+
+// one plot panel: its lines share the axes. The y-axis is fitted to the lines' values (padded by
+// a tenth of their span on each side; a constant line gets +-0.5 around its value).
+struct PlotPanel {
+  std::string title;            // above the panel ("" = none)
+  std::string x_label;          // below the x-axis ("" = none)
+  std::vector<PlotLine> lines;  // at most kMaxPlotLines, coloured in order (kPlotColours)
+  float x_min = 0, x_max = 0;   // x-axis range; x_min >= x_max: fitted to the lines
+};
+
+inline constexpr int kMaxPlotLines = 6;
+inline constexpr float kPlotColours[kMaxPlotLines][3] = {{1.0f, 0.35f, 0.25f}, {0.3f, 0.75f, 1.0f},
+                                                         {1.0f, 0.85f, 0.2f},  {0.4f, 0.95f, 0.4f},
+                                                         {1.0f, 0.45f, 1.0f},  {1.0f, 1.0f, 1.0f}};
+// the plot band's height, as a fraction of the image height.
+inline constexpr double kPlotBandFraction = 0.3;
+
 class Renderer {
  public:
   // creates the GL context and MuJoCo's render context for `model`, with images of width x height
@@ -51,9 +75,12 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // renders `data` (of the model given at construction) from `view`, tracking body `track_body`;
-  // returns width x height x 3 bytes, rows top to bottom. `overlay` is drawn top left if not empty.
-  const std::vector<std::uint8_t>& Render(const mjData* data, int track_body, const CameraView& view,
-                                          const std::string& overlay = "");
+  // returns width x height x 3 bytes, rows top to bottom. `overlay` is drawn top left if not empty;
+  // `plots` over the bottom kPlotBandFraction of the image, side by side in equal widths (throws
+  // UserError for a panel with more than kMaxPlotLines lines or lines of unequal x and y lengths).
+  const std::vector<std::uint8_t>& Render(const mjData* data, int track_body,
+                                          const CameraView& view, const std::string& overlay = "",
+                                          const std::vector<PlotPanel>& plots = {});
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -46,8 +46,10 @@ PY
       [ "$status" -eq 2 ] || { echo "FAIL: $args: exit status $status, expected 2"; exit 1; }
       [ ! -e "$dir/bad" ] || { echo "FAIL: $args: wrote $dir/bad"; exit 1; }
     done
-    "$bin" reproduce --only fig10 --out "$dir/bad" 2>&1 | grep -q "fig10.*fig3, fig4"
-    "$bin" reproduce --jobs -3 --out "$dir/bad" 2>&1 | grep -q "jobs must be in \[0, 1024\].*-3"
+    "$bin" reproduce --only fig10 --out "$dir/bad" > "$dir/err.txt" 2>&1 || true
+    grep -q "unknown figure 'fig10'; valid: fig3, fig4" "$dir/err.txt"
+    "$bin" reproduce --jobs -3 --out "$dir/bad" > "$dir/err.txt" 2>&1 || true
+    grep -q "jobs must be in \[0, 1024\].*got -3" "$dir/err.txt"
     ;;
   *)
     echo "usage: reproduce_test.sh SARNWALK page|jobs|bad-input" >&2

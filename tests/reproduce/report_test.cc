@@ -1,5 +1,7 @@
 // The report's statistics against independently computed values, its registry, its checks and
 // its JSON.
+#include "sarnwalk/reproduce/report.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/reproduce/parallel.h"
-#include "sarnwalk/reproduce/report.h"
 #include "sarnwalk/reproduce/stats.h"
 
 namespace sarnwalk::reproduce {

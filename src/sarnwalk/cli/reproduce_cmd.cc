@@ -48,8 +48,10 @@ void RunTool(const std::string& script, const std::filesystem::path& dir,
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   if (path.empty()) throw UserError("tools/report/" + script + " is missing");
   if (io::RunProgram({python, path.string(), fs::absolute(dir).string()}, log) != 0) {
-    throw UserError("tools/report/" + script + " failed (needs python3 with matplotlib, "
-                    "scripts/install-deps.sh installs it); its output is in " + log.string());
+    throw UserError("tools/report/" + script +
+                    " failed (needs python3 with matplotlib, "
+                    "scripts/install-deps.sh installs it); its output is in " +
+                    log.string());
   }
 }
 
@@ -83,7 +85,9 @@ void Reproduce(ReproduceArgs& args, Context& ctx) {
     RunTool("page.py", dir, log_path);
     log("wrote the figures and " + (dir / "index.html").string());
   }
-  std::cout << "report: " << std::filesystem::absolute(dir / (args.page ? "index.html" : "report.json")).string() << "\n";
+  std::cout << "report: "
+            << std::filesystem::absolute(dir / (args.page ? "index.html" : "report.json")).string()
+            << "\n";
   ctx.exit_code = kExitDone;
 }
 
@@ -104,7 +108,8 @@ void AddReproduceCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--only", args->only,
                   "comma-separated figures to run: " + reproduce::FigureIds());
   sub->add_option("--robot", args->robot, "robot model file (MJCF)")->capture_default_str();
-  sub->add_flag("!--no-page", args->page, "write report.json and the data only (no plots, no page)");
+  sub->add_flag("!--no-page", args->page,
+                "write report.json and the data only (no plots, no page)");
   sub->callback([args, &ctx] { Reproduce(*args, ctx); });
 }
 

@@ -67,7 +67,7 @@ double StudyMse(const experiment::WalkRecord& walk, const experiment::TrainingPa
 }
 
 struct Sweep {
-  std::vector<double> values;  // g or N
+  std::vector<double> values;            // g or N
   std::vector<std::vector<double>> mse;  // per value, per seed; NaN = no recurrent weights drawn
 };
 
@@ -132,19 +132,21 @@ Verdict FromChecks(int held, int of) {
 }
 
 Panel ScalingPanel(FigureContext& c, int seeds) {
-  const std::vector<double> g = c.quick() ? std::vector<double>{0.1, 0.5, 0.95, 1.2}
-                                          : std::vector<double>{0.1, 0.3, 0.5, 0.7, 0.8, 0.9,
-                                                                0.95, 1.0, 1.1, 1.2, 1.5};
+  const std::vector<double> g =
+      c.quick() ? std::vector<double>{0.1, 0.5, 0.95, 1.2}
+                : std::vector<double>{0.1, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.5};
   const Sweep s = RunSweep(c, g, seeds, [](StudyPoint& p, double v) { p.g = v; });
   Panel p;
   p.id = "fig3a";
   p.title = "prediction error against the scaling g of the recurrent weights";
-  p.paper = "small g is worse than g close to 1; no significant change for g > 1 (chaotic "
-            "domain) thanks to intrinsic plasticity; g = 0.95 chosen";
+  p.paper =
+      "small g is worse than g close to 1; no significant change for g > 1 (chaotic "
+      "domain) thanks to intrinsic plasticity; g = 0.95 chosen";
   const double at = MeanAt(s, 0.95), low = Mean(Finite(s.mse.front()));
   double worst_above = 0;  // largest relative difference to g = 0.95 among g > 1
   for (std::size_t v = 0; v < g.size(); ++v) {
-    if (g[v] > 1.0) worst_above = std::max(worst_above, std::fabs(Mean(Finite(s.mse[v])) / at - 1.0));
+    if (g[v] > 1.0)
+      worst_above = std::max(worst_above, std::fabs(Mean(Finite(s.mse[v])) / at - 1.0));
   }
   std::size_t best = 0;
   for (std::size_t v = 0; v < g.size(); ++v) {
@@ -155,9 +157,10 @@ Panel ScalingPanel(FigureContext& c, int seeds) {
                {"seeds", seeds},
                {"best_g", g[best]},
                {"largest_change_above_1", worst_above}};
-  p.measured = Format("mean MSE %.4f at g = %g, %.4f at g = 0.95; for g > 1 within %.0f %% of "
-                      "g = 0.95; lowest mean at g = %g (%d reservoir seeds, mean of 3 gaits)",
-                      low, g.front(), at, 100 * worst_above, g[best], seeds);
+  p.measured = Format(
+      "mean MSE %.4f at g = %g, %.4f at g = 0.95; for g > 1 within %.0f %% of "
+      "g = 0.95; lowest mean at g = %g (%d reservoir seeds, mean of 3 gaits)",
+      low, g.front(), at, 100 * worst_above, g[best], seeds);
   p.verdict = FromChecks((small_worse ? 1 : 0) + (flat_above ? 1 : 0), 2);
   p.reason = std::string("criteria: the smallest g more than 10 % worse than g = 0.95 (") +
              (small_worse ? "holds" : "fails") + "); every g > 1 within 20 % of g = 0.95 (" +
@@ -170,21 +173,23 @@ Panel ScalingPanel(FigureContext& c, int seeds) {
 }
 
 Panel SizePanel(FigureContext& c, int seeds) {
-  const std::vector<double> n = c.quick() ? std::vector<double>{10, 30, 100}
-                                          : std::vector<double>{10, 20, 30, 50, 75, 100};
-  const Sweep s = RunSweep(c, n, seeds,
-                           [](StudyPoint& p, double v) { p.units = static_cast<int>(v); });
+  const std::vector<double> n =
+      c.quick() ? std::vector<double>{10, 30, 100} : std::vector<double>{10, 20, 30, 50, 75, 100};
+  const Sweep s =
+      RunSweep(c, n, seeds, [](StudyPoint& p, double v) { p.units = static_cast<int>(v); });
   Panel p;
   p.id = "fig3b";
   p.title = "prediction error against the reservoir size N";
-  p.paper = "larger reservoirs tend to predict better, but N = 30 performs at the level of "
-            "N = 100; N = 30 chosen (10 initializations)";
+  p.paper =
+      "larger reservoirs tend to predict better, but N = 30 performs at the level of "
+      "N = 100; N = 30 chosen (10 initializations)";
   const double m5 = MeanAt(s, 10), m30 = MeanAt(s, 30), m100 = MeanAt(s, 100);
   const bool larger_better = m5 > m30, thirty_enough = m30 <= 1.2 * m100;
   p.numbers = {{"points", SweepNumbers(s, "units")}, {"seeds", seeds}};
-  p.measured = Format("mean MSE %.4f at N = 10, %.4f at N = 30, %.4f at N = 100 (%d reservoir "
-                      "seeds, mean of 3 gaits)",
-                      m5, m30, m100, seeds);
+  p.measured = Format(
+      "mean MSE %.4f at N = 10, %.4f at N = 30, %.4f at N = 100 (%d reservoir "
+      "seeds, mean of 3 gaits)",
+      m5, m30, m100, seeds);
   p.verdict = FromChecks((larger_better ? 1 : 0) + (thirty_enough ? 1 : 0), 2);
   p.reason = std::string("criteria: N = 10 worse than N = 30 (") +
              (larger_better ? "holds" : "fails") + "); N = 30 within 20 % of N = 100 (" +
@@ -224,21 +229,24 @@ Panel IpPanel(FigureContext& c) {
   Panel p;
   p.id = "fig3c";
   p.title = "firing rates before and after intrinsic plasticity (R0, wave block)";
-  p.paper = "before IP the neuron's output follows the shape of its input distribution; after IP "
-            "it follows a maximum-entropy, exponential-like distribution";
+  p.paper =
+      "before IP the neuron's output follows the shape of its input distribution; after IP "
+      "it follows a maximum-entropy, exponential-like distribution";
   p.numbers = {{"kl_before", Num(rep.kl_before)},
                {"kl_after", Num(rep.kl_after)},
                {"mean_s_before", Num(mean_s(rb))},
                {"mean_s_after", Num(mean_s(ra))},
                {"target_mean_s", target}};
-  p.measured = Format("KL divergence of the firing rates from the exponential target %.3f before, "
-                      "%.3f after; mean of (1 + r) / 2 %.3f before, %.3f after (target %.2f)",
-                      rep.kl_before, rep.kl_after, mean_s(rb), mean_s(ra), target);
+  p.measured = Format(
+      "KL divergence of the firing rates from the exponential target %.3f before, "
+      "%.3f after; mean of (1 + r) / 2 %.3f before, %.3f after (target %.2f)",
+      rep.kl_before, rep.kl_after, mean_s(rb), mean_s(ra), target);
   const bool halved = rep.kl_after < 0.5 * rep.kl_before, lower = rep.kl_after < rep.kl_before;
   p.verdict = halved ? Verdict::kReproduced : lower ? Verdict::kPartly : Verdict::kNotReproduced;
-  p.reason = "criterion: IP at least halves the KL divergence from its exponential target. The "
-             "input here is the CTr efference copy (mostly constant in stance), not the Gaussian "
-             "input of the paper's example.";
+  p.reason =
+      "criterion: IP at least halves the KL divergence from its exponential target. The "
+      "input here is the CTr efference copy (mostly constant in stance), not the Gaussian "
+      "input of the paper's example.";
   p.images = {"fig3/fig3c.png"};
   return p;
 }
@@ -263,8 +271,9 @@ Panel TauPanel(FigureContext& c) {
   Panel p;
   p.id = "fig3d";
   p.title = "time constants before and after adaptation (all legs)";
-  p.paper = "the individual neuron time constants are adapted from their initial values into a "
-            "distribution (to raise each neuron's information storage)";
+  p.paper =
+      "the individual neuron time constants are adapted from their initial values into a "
+      "distribution (to raise each neuron's information storage)";
   const double sd = SampleSd(after);
   p.numbers = {{"tau_init", tau0},
                {"mean_after", Num(Mean(after))},
@@ -273,11 +282,12 @@ Panel TauPanel(FigureContext& c) {
                {"max_after", Num(Quantile(after, 1.0))},
                {"ais_before", Num(ais_before)},
                {"ais_after", Num(ais_after)}};
-  p.measured = Format("all %zu time constants start at %g ticks; after adaptation mean %.2f, SD "
-                      "%.2f, range %.2f-%.2f ticks; mean active information storage %.3f -> "
-                      "%.3f nats",
-                      after.size(), tau0, Mean(after), sd, Quantile(after, 0.0),
-                      Quantile(after, 1.0), ais_before, ais_after);
+  p.measured = Format(
+      "all %zu time constants start at %g ticks; after adaptation mean %.2f, SD "
+      "%.2f, range %.2f-%.2f ticks; mean active information storage %.3f -> "
+      "%.3f nats",
+      after.size(), tau0, Mean(after), sd, Quantile(after, 0.0), Quantile(after, 1.0), ais_before,
+      ais_after);
   const bool spread = sd > 0.5, more_storage = ais_after > ais_before;
   p.verdict = FromChecks((spread ? 1 : 0) + (more_storage ? 1 : 0), 2);
   p.reason = std::string("criteria: the time constants spread out (SD > 0.5 ticks: ") +

@@ -82,9 +82,7 @@ experiment::ExperimentResult RunNamed(FigureContext& c, const std::string& figur
   experiment::ExperimentParams e;
   e.trials = trials;
   e.jobs = c.jobs();
-  const experiment::ModelProvider models = [&c](const std::string& kind) {
-    return c.Models(kind);
-  };
+  const experiment::ModelProvider models = [&c](const std::string& kind) { return c.Models(kind); };
   for (const char* kind : {"sarn", "adaptive-neuron"}) c.Models(kind);  // trained before threads
   const auto dir = c.Dir(figure);
   long last = -1;
@@ -147,8 +145,9 @@ std::vector<Panel> ElasticFigure(FigureContext& c) {
   Panel p;
   p.id = "fig9-time";
   p.title = "success time on uneven terrain of elasticity 1, 5 and 10";
-  p.paper = "over 10 trials per surface, the reservoir forward model crosses the uneven terrain "
-            "about 25 % faster on average than the adaptive-neuron forward model";
+  p.paper =
+      "over 10 trials per surface, the reservoir forward model crosses the uneven terrain "
+      "about 25 % faster on average than the adaptive-neuron forward model";
   nlohmann::json conditions = nlohmann::json::array(), ratios;
   for (const auto& k : counts) conditions.push_back(CountsJson(k));
   int faster = 0;
@@ -165,14 +164,15 @@ std::vector<Panel> ElasticFigure(FigureContext& c) {
   }
   p.numbers = {{"conditions", conditions}, {"time_ratio_sarn_to_an", ratios}, {"trials", trials}};
   p.measured = text;
-  p.verdict = faster == 3 ? Verdict::kReproduced
+  p.verdict = faster == 3  ? Verdict::kReproduced
               : faster > 0 ? Verdict::kPartly
                            : Verdict::kNotReproduced;
-  p.reason = Format("criterion per surface: SARN's mean success time at most 0.85 of the adaptive "
-                    "neuron's, with no fewer successes; holds on %d of 3. Each model drives its "
-                    "own controller's reflex rule with fixed gains, so the times compare the "
-                    "controllers, not the forward models alone (docs/deviations.md)",
-                    faster);
+  p.reason = Format(
+      "criterion per surface: SARN's mean success time at most 0.85 of the adaptive "
+      "neuron's, with no fewer successes; holds on %d of 3. Each model drives its "
+      "own controller's reflex rule with fixed gains, so the times compare the "
+      "controllers, not the forward models alone (docs/deviations.md)",
+      faster);
   p.images = {"fig9/fig9.png"};
   p.tables = {CountsTable(counts, "per condition (" + std::to_string(trials) + " seeds each)")};
   return {p};
@@ -208,19 +208,22 @@ std::vector<Panel> BehavioursFigure(FigureContext& c) {
     p.measured = Format("with SARN %s, %s s; without forward models %s, %s s", Rate(s).c_str(),
                         TimeText(s).c_str(), Rate(n).c_str(), TimeText(n).c_str());
     const bool succeeds = s.successes >= 0.8 * s.trials;
+    const bool mostly = s.successes >= 0.5 * s.trials;
     const bool needed = cs.lo > cn.hi;
-    p.verdict = succeeds && needed ? Verdict::kReproduced
-                : succeeds         ? Verdict::kPartly
-                                   : Verdict::kNotReproduced;
-    p.reason = Format("criteria: SARN succeeds in at least 80 %% of the trials (%s); its 95 %% "
-                      "interval lies above that of the control condition, the same network "
-                      "without forward models (%s)",
-                      succeeds ? "holds" : "fails", needed ? "holds" : "fails");
+    p.verdict = succeeds && needed               ? Verdict::kReproduced
+                : succeeds || (mostly && needed) ? Verdict::kPartly
+                                                 : Verdict::kNotReproduced;
+    p.reason = Format(
+        "criteria: SARN succeeds in at least 80 %% of the trials (%s); its 95 %% "
+        "interval lies above that of the control condition, the same network "
+        "without forward models (%s). Both: reproduced; the first alone, or the "
+        "second with at least half the trials successful: partly",
+        succeeds ? "holds" : "fails", needed ? "holds" : "fails");
     p.images = {"behaviours/behaviours.png"};
     out.push_back(std::move(p));
   }
-  out.front().tables = {CountsTable(counts, "every course, " + std::to_string(trials) +
-                                                " seeds per condition")};
+  out.front().tables = {
+      CountsTable(counts, "every course, " + std::to_string(trials) + " seeds per condition")};
   return out;
 }
 

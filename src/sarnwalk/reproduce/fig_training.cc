@@ -1,8 +1,8 @@
 // Figs. 4 and 5: the online learning of the training walk (experiment/training.h).
 //
 // Fig. 4: the readout weights of the right front leg's forward model (R0, the paper's R1) to each
-// of its three outputs z1 (wave), z2 (tetrapod), z3 (caterpillar), sampled every kEvery ticks of the
-// online learning. A block has converged at the first tick after which the norm of its gait's
+// of its three outputs z1 (wave), z2 (tetrapod), z3 (caterpillar), sampled every kEvery ticks of
+// the online learning. A block has converged at the first tick after which the norm of its gait's
 // weights stays within kConvergedBand of its value at the end of the block.
 //
 // Fig. 5: the efference copy, the contact and the prediction of R0 in each gait (the last
@@ -61,11 +61,11 @@ Panel WeightsPanel(FigureContext& c) {
   // at each block's end after the first cycle: the largest norm of another gait's readout,
   // relative to the trained one's
   double others_ratio = 0;
-  const experiment::TrainingObserver observer = [&](long tick,
-                                                    const control::LegModels& models) {
+  const experiment::TrainingObserver observer = [&](long tick, const control::LegModels& models) {
     if (tick % kEvery != 0) return;
-    const auto& w =
-        dynamic_cast<const forward_model::SarnForwardModel&>(*models[kLeg]).sarn().readout.weights();
+    const auto& w = dynamic_cast<const forward_model::SarnForwardModel&>(*models[kLeg])
+                        .sarn()
+                        .readout.weights();
     const int block = static_cast<int>(tick / tp.gait_block), slot = block % 3;
     std::vector<double> row = {static_cast<double>(tick), static_cast<double>(slot)};
     for (int z = 0; z < 3; ++z) {
@@ -89,9 +89,10 @@ Panel WeightsPanel(FigureContext& c) {
   Panel panel;
   panel.id = "fig4-weights";
   panel.title = "readout weights of R0 to z1, z2, z3 while the gait changes";
-  panel.paper = "the weights to each gait's readout converge very quickly within the gait's "
-                "block (no significant change of their norm); readouts of gaits not trained yet "
-                "stay at zero, those of other gaits converge to about zero";
+  panel.paper =
+      "the weights to each gait's readout converge very quickly within the gait's "
+      "block (no significant change of their norm); readouts of gaits not trained yet "
+      "stay at zero, those of other gaits converge to about zero";
   nlohmann::json conv = nlohmann::json::array();
   int first_cycle_max = 0, all_max = 0;
   for (std::size_t b = 0; b < norms.size(); ++b) {
@@ -107,21 +108,22 @@ Panel WeightsPanel(FigureContext& c) {
                    {"all_blocks_max_ticks", all_max},
                    {"untrained_readout_max_abs_weight", untrained_max},
                    {"other_readouts_norm_ratio_max", others_ratio}};
-  panel.measured =
-      Format("the norm of the trained gait's weights is within %.0f %% of its block-end value "
-             "after at most %d ticks in the first cycle (%d in all %zu blocks) of %d-tick blocks; "
-             "largest weight of a readout not trained yet: %.3g; at the end of the later blocks "
-             "another gait's readout has up to %.1f x the norm of the trained one",
-             100 * kConvergedBand, first_cycle_max, all_max, norms.size(), tp.gait_block,
-             untrained_max, others_ratio);
+  panel.measured = Format(
+      "the norm of the trained gait's weights is within %.0f %% of its block-end value "
+      "after at most %d ticks in the first cycle (%d in all %zu blocks) of %d-tick blocks; "
+      "largest weight of a readout not trained yet: %.3g; at the end of the later blocks "
+      "another gait's readout has up to %.1f x the norm of the trained one",
+      100 * kConvergedBand, first_cycle_max, all_max, norms.size(), tp.gait_block, untrained_max,
+      others_ratio);
   const bool quick = first_cycle_max <= 0.4 * tp.gait_block, zero = untrained_max == 0.0;
   const bool others_small = others_ratio <= 0.25;
   const int held = quick + zero + others_small;
-  panel.verdict = held == 3 ? Verdict::kReproduced
+  panel.verdict = held == 3  ? Verdict::kReproduced
                   : held > 0 ? Verdict::kPartly
                              : Verdict::kNotReproduced;
-  panel.reason = std::string("criteria: every block of the first cycle converges within 40 % of "
-                             "its length (") +
+  panel.reason = std::string(
+                     "criteria: every block of the first cycle converges within 40 % of "
+                     "its length (") +
                  (quick ? "holds" : "fails") + "); untrained readouts stay exactly 0 (" +
                  (zero ? "holds" : "fails") +
                  "); at each later block's end the other readouts' norms are at most 25 % of the "
@@ -140,8 +142,8 @@ io::Table SignalRows(const experiment::TrainingResult& sarn, const experiment::T
                      const experiment::TrainingParams& tp) {
   const std::string leg(kLegNames[kLeg]);
   const io::Table& s = sarn.series;
-  const int ctr = Column(s, "ctr_" + leg), fc = Column(s, "fc_" + leg),
-            rf = Column(s, "rf_" + leg), rf_an = Column(an.series, "rf_" + leg);
+  const int ctr = Column(s, "ctr_" + leg), fc = Column(s, "fc_" + leg), rf = Column(s, "rf_" + leg),
+            rf_an = Column(an.series, "rf_" + leg);
   io::Table t{{"tick", "gait", "ctr", "fc", "rf", "rf_adaptive_neuron"}, {}};
   const long last_cycle = static_cast<long>(tp.gait_block) * 3 * (tp.cycles - 1);
   for (int slot = 0; slot < 3; ++slot) {
@@ -161,7 +163,8 @@ Panel SignalsPanel(FigureContext& c) {
   WriteTable(c, "fig5", "signals.csv", SignalRows(sarn, an, tp));
   PanelTable table{"prediction MSE over the last " + std::to_string(tp.eval_ticks) +
                        " ticks of each gait's last block: SARN / adaptive neuron",
-                   {"leg"}, {}};
+                   {"leg"},
+                   {}};
   for (int g = 0; g < 3; ++g) table.columns.push_back(GaitName(g));
   double worst = 0, mean_sarn = 0, mean_an = 0;
   int better = 0;
@@ -179,19 +182,21 @@ Panel SignalsPanel(FigureContext& c) {
   Panel p;
   p.id = "fig5a-i";
   p.title = "efference copy, contact and prediction of R0 in the three gaits";
-  p.paper = "the expected foot contact is precisely predicted at each time point in every gait, "
-            "for the right front leg and the other legs, unlike the square wave of the adaptive "
-            "neuron";
+  p.paper =
+      "the expected foot contact is precisely predicted at each time point in every gait, "
+      "for the right front leg and the other legs, unlike the square wave of the adaptive "
+      "neuron";
   p.numbers = {{"mean_mse_sarn", mean_sarn},
                {"mean_mse_adaptive_neuron", mean_an},
                {"worst_mse_sarn", worst},
                {"cells_sarn_better", better},
                {"cells", 3 * kNumLegs}};
-  p.measured = Format("prediction MSE, mean over 6 legs x 3 gaits: SARN %.4f (worst %.4f), "
-                      "adaptive neuron %.4f; SARN lower in %d of 18",
-                      mean_sarn, worst, mean_an, better);
+  p.measured = Format(
+      "prediction MSE, mean over 6 legs x 3 gaits: SARN %.4f (worst %.4f), "
+      "adaptive neuron %.4f; SARN lower in %d of 18",
+      mean_sarn, worst, mean_an, better);
   const bool accurate = worst < 0.1, all_better = better == 3 * kNumLegs;
-  p.verdict = accurate && all_better    ? Verdict::kReproduced
+  p.verdict = accurate && all_better   ? Verdict::kReproduced
               : accurate || better > 9 ? Verdict::kPartly
                                        : Verdict::kNotReproduced;
   p.reason = std::string("criteria: SARN's MSE below 0.1 for every leg and gait (") +
@@ -241,18 +246,20 @@ Panel LagPanel(FigureContext& c) {
   Panel p;
   p.id = "fig5-lag";
   p.title = "lag of the foot contact behind the motor signal";
-  p.paper = "the actual foot contact lags considerably behind the stance of the motor signal; the "
-            "lag decreases as the gait frequency increases (wave < tetrapod < caterpillar)";
+  p.paper =
+      "the actual foot contact lags considerably behind the stance of the motor signal; the "
+      "lag decreases as the gait frequency increases (wave < tetrapod < caterpillar)";
   p.numbers = {{"lag_ticks", lags}, {"max_lag_searched", kMaxLag}};
-  p.measured = Format("lag of FC behind -m_C (largest correlation): wave %d, tetrapod %d, "
-                      "caterpillar %d ticks",
-                      lag[0], lag[1], lag[2]);
+  p.measured = Format(
+      "lag of FC behind -m_C (largest correlation): wave %d, tetrapod %d, "
+      "caterpillar %d ticks",
+      lag[0], lag[1], lag[2]);
   const bool lagged = lag[0] > 0 && lag[1] > 0 && lag[2] > 0;
   const bool decreasing = lag[0] > lag[1] && lag[1] > lag[2];
   const bool non_increasing = lag[0] >= lag[1] && lag[1] >= lag[2];
-  p.verdict = lagged && decreasing                       ? Verdict::kReproduced
+  p.verdict = lagged && decreasing                            ? Verdict::kReproduced
               : lagged && (non_increasing || lag[0] > lag[2]) ? Verdict::kPartly
-                                                        : Verdict::kNotReproduced;
+                                                              : Verdict::kNotReproduced;
   p.reason = std::string("criteria: a lag in every gait (") + (lagged ? "holds" : "fails") +
              "), strictly decreasing from wave to caterpillar (" +
              (decreasing ? "holds" : "fails") + ")";
@@ -279,8 +286,8 @@ Panel PerturbationPanel(FigureContext& c, const experiment::PerturbationParams& 
   io::Table t{{"tick", "input_clean", "input", "clean", "corrupted", "fc"}, {}};
   double mse_clean = 0, mse_corrupted = 0;
   for (long k = kWarmup; k < kWarmup + kTicks; ++k) {
-    t.rows.push_back({static_cast<double>(k - kWarmup), u[k], r.input[k], r.clean[k],
-                      r.corrupted[k], fc[k]});
+    t.rows.push_back(
+        {static_cast<double>(k - kWarmup), u[k], r.input[k], r.clean[k], r.corrupted[k], fc[k]});
     mse_clean += (r.clean[k] - fc[k]) * (r.clean[k] - fc[k]) / kTicks;
     mse_corrupted += (r.corrupted[k] - fc[k]) * (r.corrupted[k] - fc[k]) / kTicks;
   }
@@ -304,22 +311,23 @@ Panel PerturbationPanel(FigureContext& c, const experiment::PerturbationParams& 
                {"mse_corrupted", mse_corrupted},
                {"tolerance", pp.tolerance},
                {"window", pp.window}};
-  p.measured = Format("R0, tetrapod: largest deviation from the clean prediction %.3f; MSE over "
-                      "%ld ticks %.4f clean, %.4f corrupted; back within %.2f of the clean "
-                      "windowed MSE %d ticks after the corruption ends",
-                      r.max_deviation, kTicks, mse_clean, mse_corrupted, pp.tolerance,
-                      r.recovery_ticks);
+  p.measured = Format(
+      "R0, tetrapod: largest deviation from the clean prediction %.3f; MSE over "
+      "%ld ticks %.4f clean, %.4f corrupted; back within %.2f of the clean "
+      "windowed MSE %d ticks after the corruption ends",
+      r.max_deviation, kTicks, mse_clean, mse_corrupted, pp.tolerance, r.recovery_ticks);
   const bool recovers = r.recovery_ticks >= 0 && r.recovery_ticks <= pp.window;
   const bool mild = mse_corrupted <= 1.5 * mse_clean;
   p.verdict = recovers && mild ? Verdict::kReproduced
               : recovers       ? Verdict::kPartly
                                : Verdict::kNotReproduced;
-  p.reason = Format("criteria: recovery within one window of %d ticks (%s); MSE with the "
-                    "corruption at most 1.5 x the clean one (%s).%s",
-                    pp.window, recovers ? "holds" : "fails", mild ? "holds" : "fails",
-                    noise ? ""
-                          : " A missing signal is an input of 0 here: the paper does not say "
-                            "what value the missing input took");
+  p.reason = Format(
+      "criteria: recovery within one window of %d ticks (%s); MSE with the "
+      "corruption at most 1.5 x the clean one (%s).%s",
+      pp.window, recovers ? "holds" : "fails", mild ? "holds" : "fails",
+      noise ? ""
+            : " A missing signal is an input of 0 here: the paper does not say "
+              "what value the missing input took");
   p.images = {"fig5/" + id + ".png"};
   return p;
 }

@@ -38,13 +38,15 @@ std::vector<Panel> Rough(FigureContext& c) {
   Panel cross, err;
   cross.id = "fig6-leave";
   cross.title = "leaving the rough patch";
-  cross.paper = "with tetrapod gait the robot overcomes the rough terrain after about 4000 time "
-                "steps and walks on on flat ground";
+  cross.paper =
+      "with tetrapod gait the robot overcomes the rough terrain after about 4000 time "
+      "steps and walks on on flat ground";
   err.id = "fig6-error";
   err.title = "accumulated errors on the patch and after it";
-  err.paper = "on the rough surface the contact differs from the prediction and the errors "
-              "accumulate between swing and stance; on the flat ground after it the accumulated "
-              "error is zero, as the prediction matches the contact";
+  err.paper =
+      "on the rough surface the contact differs from the prediction and the errors "
+      "accumulate between swing and stance; on the flat ground after it the accumulated "
+      "error is zero, as the prediction matches the contact";
   if (!first.result.success) {
     cross.measured = "the robot did not leave the patch in 300 s (seed 1): " + first.result.reason;
     cross.reason = "no crossing to compare";
@@ -69,39 +71,41 @@ std::vector<Panel> Rough(FigureContext& c) {
   }
   on /= std::max(1L, n_on);
   off /= std::max(1L, n_off);
-  cross.numbers = {{"leave_tick", leave_tick},
-                   {"leave_time_s", leave},
-                   {"paper_tick", 4000},
-                   {"seed", 1}};
-  cross.measured = Format("left the patch (the goal line 0.3 m beyond its border) at tick %ld "
-                          "(%.1f s at %.4f s per tick); the paper: about 4000 ticks (%.0f s at "
-                          "%.3f s)",
-                          leave_tick, leave, dt, 4000 * kPaperTick, kPaperTick);
+  cross.numbers = {
+      {"leave_tick", leave_tick}, {"leave_time_s", leave}, {"paper_tick", 4000}, {"seed", 1}};
+  cross.measured = Format(
+      "left the patch (the goal line 0.3 m beyond its border) at tick %ld "
+      "(%.1f s at %.4f s per tick); the paper: about 4000 ticks (%.0f s at "
+      "%.3f s)",
+      leave_tick, leave, dt, 4000 * kPaperTick, kPaperTick);
   const double ratio = leave_tick / 4000.0;
   cross.verdict = ratio >= 0.5 && ratio <= 1.5 ? Verdict::kReproduced : Verdict::kPartly;
-  cross.reason = Format("the robot leaves the patch; criterion for the time: within 50 %% of "
-                        "4000 ticks (%s). The patch is sarnwalk's rebuilding of the authors' "
-                        "terrain; one seed here, the counts over seeds are in the behaviours "
-                        "table",
-                        Holds(ratio >= 0.5 && ratio <= 1.5).c_str());
+  cross.reason = Format(
+      "the robot leaves the patch; criterion for the time: within 50 %% of "
+      "4000 ticks (%s). The patch is sarnwalk's rebuilding of the authors' "
+      "terrain; one seed here, the counts over seeds are in the behaviours "
+      "table",
+      Holds(ratio >= 0.5 && ratio <= 1.5).c_str());
   err.numbers = {{"mean_abs_accumulators_on_patch", on},
                  {"mean_abs_accumulators_after", off},
                  {"ratio", on > 0 ? off / on : 0.0}};
-  err.measured = Format("mean S + |E| over legs: %.3f on the patch, %.3f on the flat floor from "
-                        "2 s after leaving (%.0f %%)",
-                        on, off, on > 0 ? 100 * off / on : 0.0);
+  err.measured = Format(
+      "mean S + |E| over legs: %.3f on the patch, %.3f on the flat floor from "
+      "2 s after leaving (%.0f %%)",
+      on, off, on > 0 ? 100 * off / on : 0.0);
   err.verdict = off <= 0.1 * on ? Verdict::kReproduced
                 : off < on      ? Verdict::kPartly
                                 : Verdict::kNotReproduced;
-  err.reason = Format("criterion: the accumulated error after leaving below 10 %% of that on "
-                      "the patch (%s)",
-                      Holds(off <= 0.1 * on).c_str());
+  err.reason = Format(
+      "criterion: the accumulated error after leaving below 10 %% of that on "
+      "the patch (%s)",
+      Holds(off <= 0.1 * on).c_str());
   std::vector<Frame> frames;
   for (int k = 0; k < 4; ++k) {
     frames.push_back({(0.05 + 0.3 * k) * leave, std::to_string(k + 1) + ": on the patch"});
   }
   frames.push_back({leave + 0.6 * kAfterRough, "5: flat ground"});
-  RenderWalk(c, p, "fig6", "rough", frames, false);
+  RenderWalk(c, p, "fig6", "rough", frames);
   cross.images = {"fig6/rough_frames.png"};
   err.images = {"fig6/fig6.png"};
   return {cross, err};
@@ -109,7 +113,7 @@ std::vector<Panel> Rough(FigureContext& c) {
 
 struct Crossing {
   long up = -1, down = -1, normal = -1;
-  double x = 0;            // body x at the start
+  double x = 0;           // body x at the start
   double max_deg = -1e9;  // highest backbone angle, deg
 };
 
@@ -142,20 +146,20 @@ std::vector<Panel> Gap(FigureContext& c) {
   Panel cross, timing;
   cross.id = "fig7-crossing";
   cross.title = "crossing the 15 cm and the 11 cm gap";
-  cross.paper = "with the caterpillar gait the robot crosses a 15 cm gap and then an 11 cm gap; "
-                "for the smaller gap the backbone rises less";
+  cross.paper =
+      "with the caterpillar gait the robot crosses a 15 cm gap and then an 11 cm gap; "
+      "for the smaller gap the backbone rises less";
   const bool smaller = second && second->max_deg < first.max_deg;
   cross.numbers = {{"success", w.result.success},
                    {"traverse_time_s", Num(w.result.traverse_time_s)},
                    {"crossings", all.size()},
                    {"max_backbone_deg_gap1", Num(first.max_deg)},
                    {"max_backbone_deg_gap2", Num(second ? second->max_deg : NAN)}};
-  cross.measured =
-      Format("%s (seed 1, %.1f s); %zu backbone crossings; highest backbone angle %.1f deg at "
-             "the first gap, %.1f deg at the second",
-             w.result.success ? "crossed both gaps" : ("failed: " + w.result.reason).c_str(),
-             w.result.traverse_time_s, all.size(), first.max_deg,
-             second ? second->max_deg : NAN);
+  cross.measured = Format(
+      "%s (seed 1, %.1f s); %zu backbone crossings; highest backbone angle %.1f deg at "
+      "the first gap, %.1f deg at the second",
+      w.result.success ? "crossed both gaps" : ("failed: " + w.result.reason).c_str(),
+      w.result.traverse_time_s, all.size(), first.max_deg, second ? second->max_deg : NAN);
   cross.verdict = w.result.success && smaller ? Verdict::kReproduced
                   : w.result.success          ? Verdict::kPartly
                                               : Verdict::kNotReproduced;
@@ -165,8 +169,9 @@ std::vector<Panel> Gap(FigureContext& c) {
                  "table";
   timing.id = "fig7-timing";
   timing.title = "backbone timing";
-  timing.paper = "the backbone tilts up step by step at about 680-850 ticks, is moved down at "
-                 "about 850, back to normal (-2 deg) at about 900; the second gap at about 2100";
+  timing.paper =
+      "the backbone tilts up step by step at about 680-850 ticks, is moved down at "
+      "about 850, back to normal (-2 deg) at about 900; the second gap at about 2100";
   const long up = first.down - first.up, down = first.normal - first.down;
   const long interval = second ? second->up - first.up : -1;
   timing.numbers = {{"up_tick", first.up},
@@ -179,23 +184,24 @@ std::vector<Panel> Gap(FigureContext& c) {
                     {"paper_up_ticks", 170},
                     {"paper_down_ticks", 50},
                     {"paper_gap_to_gap_ticks", 1420}};
-  timing.measured = Format("up at tick %ld, down at %ld, normal at %ld; second gap at %ld: up for "
-                           "%ld ticks (paper about 170), down for %ld (paper about 50), %ld "
-                           "ticks from gap to gap (paper about 1420)",
-                           first.up, first.down, first.normal, second ? second->up : -1L, up,
-                           down, interval);
+  timing.measured = Format(
+      "up at tick %ld, down at %ld, normal at %ld; second gap at %ld: up for "
+      "%ld ticks (paper about 170), down for %ld (paper about 50), %ld "
+      "ticks from gap to gap (paper about 1420)",
+      first.up, first.down, first.normal, second ? second->up : -1L, up, down, interval);
   const auto near = [](double v, double paper) { return v > 0.7 * paper && v < 1.3 * paper; };
   const int held = near(up, 170) + near(down, 50) + near(interval, 1420);
-  timing.verdict = held == 3 ? Verdict::kReproduced
+  timing.verdict = held == 3  ? Verdict::kReproduced
                    : held > 0 ? Verdict::kPartly
                               : Verdict::kNotReproduced;
-  timing.reason = Format("criteria: each duration within 30 %% of the paper's (up %s, down %s, "
-                         "gap to gap %s). The durations are the gap controller's time-outs "
-                         "(t_up %d, t_down %d ticks), counted from the start of the crossing on "
-                         "every tick; the paper's platforms and distances are not given, so the "
-                         "absolute ticks are not comparable",
-                         Holds(near(up, 170)).c_str(), Holds(near(down, 50)).c_str(),
-                         Holds(near(interval, 1420)).c_str(), p.gap.t_up, p.gap.t_down);
+  timing.reason = Format(
+      "criteria: each duration within 30 %% of the paper's (up %s, down %s, "
+      "gap to gap %s). The durations are the gap controller's time-outs "
+      "(t_up %d, t_down %d ticks), counted from the start of the crossing on "
+      "every tick; the paper's platforms and distances are not given, so the "
+      "absolute ticks are not comparable",
+      Holds(near(up, 170)).c_str(), Holds(near(down, 50)).c_str(),
+      Holds(near(interval, 1420)).c_str(), p.gap.t_up, p.gap.t_down);
   const double dt = p.sim.control_period;
   std::vector<Frame> frames = {{std::max(0.0, (first.up - 60) * dt), "1: approach"},
                                {(first.up + 60) * dt, "2: backbone up"},
@@ -203,7 +209,13 @@ std::vector<Panel> Gap(FigureContext& c) {
                                {(first.normal + 60) * dt, "4: normal"}};
   if (second) frames.push_back({(second->up + 60) * dt, "5: second gap"});
   p.duration = std::max(p.duration, frames.back().time_s + 1.0);
-  const std::string video = RenderWalk(c, p, "fig7", "gap", frames, !c.quick(), sim::kSideView);
+  // the video (full mode): R0's prediction and contact, its accumulated error and the maximum of
+  // the previous step, and the backbone angle, as the paper's supplementary videos
+  const std::vector<std::string> plots =
+      c.quick()
+          ? std::vector<std::string>{}
+          : std::vector<std::string>{"rf_R0+fc_R0", "search_R0+search_peak_prev_R0", "angle_BJ"};
+  const std::string video = RenderWalk(c, p, "fig7", "gap", frames, plots, sim::kSideView);
   cross.images = {"fig7/gap_frames.png"};
   timing.images = {"fig7/fig7.png"};
   if (!video.empty()) cross.videos = {video};
@@ -226,24 +238,26 @@ Panel Climb(FigureContext& c, const std::string& course, const std::string& pape
                    {"backbone_max_deg", hi},
                    {"backbone_min_deg", lo},
                    {"backbone_start_deg", normal}};
-  panel.measured = Format("%s (seed 1, %.1f s); backbone between %.1f and %.1f deg (%.1f at the "
-                          "start)",
-                          w.result.success ? "climbed" : ("failed: " + w.result.reason).c_str(),
-                          w.result.traverse_time_s, lo, hi, normal);
+  panel.measured = Format(
+      "%s (seed 1, %.1f s); backbone between %.1f and %.1f deg (%.1f at the "
+      "start)",
+      w.result.success ? "climbed" : ("failed: " + w.result.reason).c_str(),
+      w.result.traverse_time_s, lo, hi, normal);
   const bool tilts = hi > normal + 5.0 && lo < normal - 2.0;
   panel.verdict = w.result.success && tilts ? Verdict::kReproduced
                   : w.result.success        ? Verdict::kPartly
                                             : Verdict::kNotReproduced;
   panel.reason = "criteria: the course climbed (" + Holds(w.result.success) +
                  "); the backbone tilts up by more than 5 deg and down by more than 2 deg (" +
-                 Holds(tilts) + "). One seed here; the counts over seeds are in the behaviours "
-                                "table";
+                 Holds(tilts) +
+                 "). One seed here; the counts over seeds are in the behaviours "
+                 "table";
   const double end = w.result.success ? w.result.traverse_time_s : w.result.sim_time_s;
   std::vector<Frame> frames;
   for (int k = 0; k < 5; ++k) {
     frames.push_back({(0.1 + 0.2 * k) * end, std::to_string(k + 1)});
   }
-  RenderWalk(c, p, "fig8", course, frames, false, sim::kSideView);
+  RenderWalk(c, p, "fig8", course, frames, {}, sim::kSideView);
   panel.images = {"fig8/" + course + "_frames.png", "fig8/" + course + ".png"};
   return panel;
 }

@@ -7,8 +7,8 @@
 //   fig3        reservoir scaling g and size N (prediction MSE on the training walk, several
 //               reservoir seeds), the IP-adapted firing distribution, the adapted time constants
 //   fig4        the readout weights of the right front leg over the training walk
-//   fig5        prediction against contact per gait; the lag of the contact; noise and missing input
-//   fig6        the rough course: contact against prediction, errors, accumulators, frames
+//   fig5        prediction against contact per gait; the lag of the contact; noise and missing
+//   input fig6        the rough course: contact against prediction, errors, accumulators, frames
 //   fig7        the two gaps: accumulated error, backbone and front-leg joints, frames, timing
 //   fig8        the 0.15 m obstacle and the stairs: backbone and range signals, frames
 //   fig9        the elasticity comparison (experiment elastic-terrain)
@@ -21,14 +21,14 @@
 
 namespace sarnwalk::reproduce {
 
-std::vector<Panel> ReservoirFigure(FigureContext& context);     // fig3
-std::vector<Panel> WeightsFigure(FigureContext& context);       // fig4
-std::vector<Panel> PredictionFigure(FigureContext& context);    // fig5
-std::vector<Panel> RoughFigure(FigureContext& context);         // fig6
-std::vector<Panel> GapFigure(FigureContext& context);           // fig7
-std::vector<Panel> ClimbFigure(FigureContext& context);         // fig8
-std::vector<Panel> ElasticFigure(FigureContext& context);       // fig9
-std::vector<Panel> BehavioursFigure(FigureContext& context);    // behaviours
+std::vector<Panel> ReservoirFigure(FigureContext& context);   // fig3
+std::vector<Panel> WeightsFigure(FigureContext& context);     // fig4
+std::vector<Panel> PredictionFigure(FigureContext& context);  // fig5
+std::vector<Panel> RoughFigure(FigureContext& context);       // fig6
+std::vector<Panel> GapFigure(FigureContext& context);         // fig7
+std::vector<Panel> ClimbFigure(FigureContext& context);       // fig8
+std::vector<Panel> ElasticFigure(FigureContext& context);     // fig9
+std::vector<Panel> BehavioursFigure(FigureContext& context);  // behaviours
 
 // printf-style text (for the measured texts).
 std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));

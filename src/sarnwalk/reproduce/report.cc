@@ -28,10 +28,12 @@ nlohmann::json PanelJson(const Panel& p) {
   for (const auto& t : p.tables) {
     tables.push_back({{"caption", t.caption}, {"columns", t.columns}, {"rows", t.rows}});
   }
-  return {{"id", p.id},           {"title", p.title},   {"paper", p.paper},
-          {"measured", p.measured}, {"numbers", p.numbers}, {"verdict", VerdictName(p.verdict)},
-          {"reason", p.reason},   {"images", p.images}, {"videos", p.videos},
-          {"tables", tables},     {"command", p.command}};
+  return {{"id", p.id},           {"title", p.title},
+          {"paper", p.paper},     {"measured", p.measured},
+          {"numbers", p.numbers}, {"verdict", VerdictName(p.verdict)},
+          {"reason", p.reason},   {"images", p.images},
+          {"videos", p.videos},   {"tables", tables},
+          {"command", p.command}};
 }
 
 FigureContext::FigureContext(std::filesystem::path out, const ReproduceParams& params,
@@ -133,8 +135,7 @@ ReproduceResult RunReproduce(const std::filesystem::path& out, const ReproducePa
   for (const auto& f : FigureRegistry()) chosen += Chosen(params, f.name) ? 1 : 0;
   for (const auto& f : FigureRegistry()) {
     if (!Chosen(params, f.name)) continue;
-    log("[" + std::to_string(++done) + "/" + std::to_string(chosen) + "] " +
-        std::string(f.title));
+    log("[" + std::to_string(++done) + "/" + std::to_string(chosen) + "] " + std::string(f.title));
     const auto t = std::chrono::steady_clock::now();
     nlohmann::json panels = nlohmann::json::array();
     for (Panel& p : f.run(context)) {

@@ -35,7 +35,7 @@ struct PanelTable {
 };
 
 struct Panel {
-  std::string id;        // unique in the report, e.g. "fig7-timing"
+  std::string id;  // unique in the report, e.g. "fig7-timing"
   std::string title;
   std::string paper;     // the paper's statement, with its number
   std::string measured;  // what was measured, in words and numbers
@@ -50,8 +50,8 @@ struct Panel {
 nlohmann::json PanelJson(const Panel& panel);
 
 struct ReproduceParams {
-  bool quick = false;  // fewer trials and seeds, no videos: a check in under 3 minutes
-  int jobs = 0;        // worker threads of the sweeps, 0 = all cores
+  bool quick = false;             // fewer trials and seeds, no videos: a check in under 3 minutes
+  int jobs = 0;                   // worker threads of the sweeps, 0 = all cores
   std::vector<std::string> only;  // figure ids to run; empty = all
 };
 

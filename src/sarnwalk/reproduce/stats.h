@@ -18,8 +18,8 @@ struct Interval {
 // the 95 % Wilson interval of k in n (n > 0; [0, 1] for n = 0).
 Interval WilsonInterval(int k, int n, double z = 1.959963984540054);
 
-double Mean(const std::vector<double>& x);    // NaN if empty
-double SampleSd(const std::vector<double>& x);  // NaN if fewer than 2
+double Mean(const std::vector<double>& x);         // NaN if empty
+double SampleSd(const std::vector<double>& x);     // NaN if fewer than 2
 double Quantile(std::vector<double> x, double q);  // NaN if empty; q in [0, 1]
 
 // a number for report.json: null if not finite.

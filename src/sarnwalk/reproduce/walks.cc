@@ -34,16 +34,15 @@ FigureWalk RunWalk(FigureContext& c, const experiment::TrialParams& params,
     const auto dir = c.Dir(figure) / name;
     std::filesystem::create_directories(dir);
     io::WriteFileAtomic(dir / "series.csv", w.result.series.ToCsv());
-    io::WriteFileAtomic(dir / "columns.csv",
-                        experiment::DictionaryCsv(w.result.series_dictionary));
+    io::WriteFileAtomic(dir / "columns.csv", experiment::DictionaryCsv(w.result.series_dictionary));
     io::WriteFileAtomic(dir / "summary.json", summary);
   }
   return w;
 }
 
 std::string RenderWalk(FigureContext& c, experiment::TrialParams params, const std::string& figure,
-                       const std::string& name, const std::vector<Frame>& frames, bool video,
-                       const sim::CameraView& view) {
+                       const std::string& name, const std::vector<Frame>& frames,
+                       const std::vector<std::string>& plot_signals, const sim::CameraView& view) {
   const auto dir = c.Dir(figure);
   const auto shots = dir / (name + "_shots");
   std::filesystem::remove_all(shots);
@@ -51,23 +50,23 @@ std::string RenderWalk(FigureContext& c, experiment::TrialParams params, const s
   rec.snapshot_dir = shots;
   for (const auto& f : frames) rec.snapshot_times.push_back(f.time_s);
   std::sort(rec.snapshot_times.begin(), rec.snapshot_times.end());
-  rec.width = 480;
+  rec.width = 640;
   rec.height = 360;
   rec.view = view;
   rec.label = params.course + " / sarn / seed 1";
-  if (video) {
+  if (!plot_signals.empty()) {
     rec.video = dir / (name + ".mp4");
-    rec.video_every = 2;
+    rec.video_every = 3;
+    rec.plot_signals = plot_signals;
   }
   std::filesystem::create_directories(shots);
-  experiment::TrialRecorder recorder(rec);
   params.record_series = false;
   params.duration = std::min(params.duration, rec.snapshot_times.back() + 0.5);
-  if (video) params.duration = std::max(params.duration, 1.0);
-  experiment::TrialHooks hooks;
-  hooks.on_tick = [&recorder](const sim::Simulation& s) { recorder.OnTick(s); };
   experiment::ResolvedTrial trial = experiment::ResolveTrial(params);
   trial.UseModels(params.models);
+  experiment::TrialRecorder recorder(rec, trial);
+  experiment::TrialHooks hooks;
+  recorder.Attach(hooks);
   experiment::RunTrial(trial, c.robot_xml(), hooks);
   std::vector<std::filesystem::path> pngs;
   for (const auto& path : recorder.Finish()) {
@@ -85,7 +84,7 @@ std::string RenderWalk(FigureContext& c, experiment::TrialParams params, const s
   }
   std::filesystem::remove_all(shots);
   io::WriteFileAtomic(dir / (name + "_frames.csv"), csv);
-  return video ? figure + "/" + name + ".mp4" : "";
+  return plot_signals.empty() ? "" : figure + "/" + name + ".mp4";
 }
 
 std::vector<double> SeriesColumn(const experiment::TrialResult& r, const std::string& name) {

@@ -31,13 +31,16 @@ struct Frame {
   std::string label;
 };
 
-// renders `params` again from `view` with a snapshot at each frame's time (at least a tick apart) (and, with `video`, an MP4 of
-// every second tick with live plots of `plot_signals`); writes <figure>/<name>_frame<k>.png,
-// <figure>/<name>_frames.csv (file, time_s, label) and returns the video's path relative to the
-// report ("" without video).
+// renders `params` again from `view` with a snapshot at each frame's time (at least a tick
+// apart); with `plot_signals` (series columns, experiment/recording.h) also an MP4 of every
+// third tick with live plots of them. Writes <figure>/<name>_frame<k>.png,
+// <figure>/<name>_frames.csv (file, time_s, label) and <figure>/<name>.mp4; returns the video's
+// path relative to the report
+// ("" without video).
 std::string RenderWalk(FigureContext& context, experiment::TrialParams params,
                        const std::string& figure, const std::string& name,
-                       const std::vector<Frame>& frames, bool video,
+                       const std::vector<Frame>& frames,
+                       const std::vector<std::string>& plot_signals = {},
                        const sim::CameraView& view = sim::kThreeQuarterView);
 
 // the value of series column `name` in each row; throws std::logic_error if there is none.

@@ -127,10 +127,6 @@ nlohmann::json SweepNumbers(const Sweep& s, const char* name) {
   return j;
 }
 
-Verdict FromChecks(int held, int of) {
-  return held == of ? Verdict::kReproduced : held > 0 ? Verdict::kPartly : Verdict::kNotReproduced;
-}
-
 Panel ScalingPanel(FigureContext& c, int seeds) {
   const std::vector<double> g =
       c.quick() ? std::vector<double>{0.1, 0.5, 0.95, 1.2}
@@ -161,10 +157,9 @@ Panel ScalingPanel(FigureContext& c, int seeds) {
       "mean MSE %.4f at g = %g, %.4f at g = 0.95; for g > 1 within %.0f %% of "
       "g = 0.95; lowest mean at g = %g (%d reservoir seeds, mean of 3 gaits)",
       low, g.front(), at, 100 * worst_above, g[best], seeds);
-  p.verdict = FromChecks((small_worse ? 1 : 0) + (flat_above ? 1 : 0), 2);
+  p.verdict = FromChecks(small_worse + flat_above, 2);
   p.reason = std::string("criteria: the smallest g more than 10 % worse than g = 0.95 (") +
-             (small_worse ? "holds" : "fails") + "); every g > 1 within 20 % of g = 0.95 (" +
-             (flat_above ? "holds" : "fails") +
+             Holds(small_worse) + "); every g > 1 within 20 % of g = 0.95 (" + Holds(flat_above) +
              "). Here g is the spectral radius of g W^rec, to which the forward model scales its "
              "recurrent weights.";
   p.images = {"fig3/fig3a.png"};
@@ -190,10 +185,9 @@ Panel SizePanel(FigureContext& c, int seeds) {
       "mean MSE %.4f at N = 10, %.4f at N = 30, %.4f at N = 100 (%d reservoir "
       "seeds, mean of 3 gaits)",
       m5, m30, m100, seeds);
-  p.verdict = FromChecks((larger_better ? 1 : 0) + (thirty_enough ? 1 : 0), 2);
-  p.reason = std::string("criteria: N = 10 worse than N = 30 (") +
-             (larger_better ? "holds" : "fails") + "); N = 30 within 20 % of N = 100 (" +
-             (thirty_enough ? "holds" : "fails") + ")";
+  p.verdict = FromChecks(larger_better + thirty_enough, 2);
+  p.reason = std::string("criteria: N = 10 worse than N = 30 (") + Holds(larger_better) +
+             "); N = 30 within 20 % of N = 100 (" + Holds(thirty_enough) + ")";
   p.images = {"fig3/fig3b.png"};
   WriteTable(c, kFig, "n_sweep.csv", SweepTable(s, "units"));
   return p;
@@ -289,10 +283,9 @@ Panel TauPanel(FigureContext& c) {
       after.size(), tau0, Mean(after), sd, Quantile(after, 0.0), Quantile(after, 1.0), ais_before,
       ais_after);
   const bool spread = sd > 0.5, more_storage = ais_after > ais_before;
-  p.verdict = FromChecks((spread ? 1 : 0) + (more_storage ? 1 : 0), 2);
+  p.verdict = FromChecks(spread + more_storage, 2);
   p.reason = std::string("criteria: the time constants spread out (SD > 0.5 ticks: ") +
-             (spread ? "holds" : "fails") + ") and the information storage rises (" +
-             (more_storage ? "holds" : "fails") +
+             Holds(spread) + ") and the information storage rises (" + Holds(more_storage) +
              "). The adaptation rule is sarnwalk's approximation: the paper does not give it "
              "(docs/deviations.md).";
   p.images = {"fig3/fig3d.png"};

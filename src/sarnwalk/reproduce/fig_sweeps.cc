@@ -164,9 +164,7 @@ std::vector<Panel> ElasticFigure(FigureContext& c) {
   }
   p.numbers = {{"conditions", conditions}, {"time_ratio_sarn_to_an", ratios}, {"trials", trials}};
   p.measured = text;
-  p.verdict = faster == 3  ? Verdict::kReproduced
-              : faster > 0 ? Verdict::kPartly
-                           : Verdict::kNotReproduced;
+  p.verdict = FromChecks(faster, 3);
   p.reason = Format(
       "criterion per surface: SARN's mean success time at most 0.85 of the adaptive "
       "neuron's, with no fewer successes; holds on %d of 3. Each model drives its "
@@ -218,7 +216,7 @@ std::vector<Panel> BehavioursFigure(FigureContext& c) {
         "interval lies above that of the control condition, the same network "
         "without forward models (%s). Both: reproduced; the first alone, or the "
         "second with at least half the trials successful: partly",
-        succeeds ? "holds" : "fails", needed ? "holds" : "fails");
+        Holds(succeeds).c_str(), Holds(needed).c_str());
     p.images = {"behaviours/behaviours.png"};
     out.push_back(std::move(p));
   }

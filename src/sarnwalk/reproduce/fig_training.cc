@@ -118,17 +118,14 @@ Panel WeightsPanel(FigureContext& c) {
   const bool quick = first_cycle_max <= 0.4 * tp.gait_block, zero = untrained_max == 0.0;
   const bool others_small = others_ratio <= 0.25;
   const int held = quick + zero + others_small;
-  panel.verdict = held == 3  ? Verdict::kReproduced
-                  : held > 0 ? Verdict::kPartly
-                             : Verdict::kNotReproduced;
+  panel.verdict = FromChecks(held, 3);
   panel.reason = std::string(
                      "criteria: every block of the first cycle converges within 40 % of "
                      "its length (") +
-                 (quick ? "holds" : "fails") + "); untrained readouts stay exactly 0 (" +
-                 (zero ? "holds" : "fails") +
+                 Holds(quick) + "); untrained readouts stay exactly 0 (" + Holds(zero) +
                  "); at each later block's end the other readouts' norms are at most 25 % of the "
                  "trained one's (" +
-                 (others_small ? "holds" : "fails") +
+                 Holds(others_small) +
                  "). The readouts learn with RLS forgetting 0.999 (a memory of about 1000 ticks), "
                  "so their norms drift within a block; an inactive readout that learns the target "
                  "0 can do so with large weights that cancel";
@@ -200,8 +197,8 @@ Panel SignalsPanel(FigureContext& c) {
               : accurate || better > 9 ? Verdict::kPartly
                                        : Verdict::kNotReproduced;
   p.reason = std::string("criteria: SARN's MSE below 0.1 for every leg and gait (") +
-             (accurate ? "holds" : "fails") + ") and below the adaptive neuron's in all 18 (" +
-             (all_better ? "holds" : "fails") + ")";
+             Holds(accurate) + ") and below the adaptive neuron's in all 18 (" + Holds(all_better) +
+             ")";
   p.images = {"fig5/fig5a-i.png"};
   p.tables = {table};
   return p;
@@ -260,9 +257,8 @@ Panel LagPanel(FigureContext& c) {
   p.verdict = lagged && decreasing                            ? Verdict::kReproduced
               : lagged && (non_increasing || lag[0] > lag[2]) ? Verdict::kPartly
                                                               : Verdict::kNotReproduced;
-  p.reason = std::string("criteria: a lag in every gait (") + (lagged ? "holds" : "fails") +
-             "), strictly decreasing from wave to caterpillar (" +
-             (decreasing ? "holds" : "fails") + ")";
+  p.reason = std::string("criteria: a lag in every gait (") + Holds(lagged) +
+             "), strictly decreasing from wave to caterpillar (" + Holds(decreasing) + ")";
   p.images = {"fig5/fig5a-i.png"};
   return p;
 }
@@ -324,7 +320,7 @@ Panel PerturbationPanel(FigureContext& c, const experiment::PerturbationParams& 
   p.reason = Format(
       "criteria: recovery within one window of %d ticks (%s); MSE with the "
       "corruption at most 1.5 x the clean one (%s).%s",
-      pp.window, recovers ? "holds" : "fails", mild ? "holds" : "fails",
+      pp.window, Holds(recovers).c_str(), Holds(mild).c_str(),
       noise ? ""
             : " A missing signal is an input of 0 here: the paper does not say "
               "what value the missing input took");

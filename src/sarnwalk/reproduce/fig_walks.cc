@@ -28,8 +28,6 @@ constexpr double kPaperTick = 0.037;   // s, the paper's time step
 
 double Param(const FigureWalk& w, const char* name) { return w.summary["course_params"][name]; }
 
-std::string Holds(bool b) { return b ? "holds" : "fails"; }
-
 std::vector<Panel> Rough(FigureContext& c) {
   experiment::TrialParams p = WalkParams(c, "rough", 300.0);
   const FigureWalk first = RunWalk(c, p, "fig6", "rough", false);
@@ -191,9 +189,7 @@ std::vector<Panel> Gap(FigureContext& c) {
       first.up, first.down, first.normal, second ? second->up : -1L, up, down, interval);
   const auto near = [](double v, double paper) { return v > 0.7 * paper && v < 1.3 * paper; };
   const int held = near(up, 170) + near(down, 50) + near(interval, 1420);
-  timing.verdict = held == 3  ? Verdict::kReproduced
-                   : held > 0 ? Verdict::kPartly
-                              : Verdict::kNotReproduced;
+  timing.verdict = FromChecks(held, 3);
   timing.reason = Format(
       "criteria: each duration within 30 %% of the paper's (up %s, down %s, "
       "gap to gap %s). The durations are the gap controller's time-outs "

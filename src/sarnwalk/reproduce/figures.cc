@@ -21,6 +21,12 @@ const std::vector<FigureEntry>& FigureRegistry() {
   return kFigures;
 }
 
+Verdict FromChecks(int held, int of) {
+  return held == of ? Verdict::kReproduced : held > 0 ? Verdict::kPartly : Verdict::kNotReproduced;
+}
+
+std::string Holds(bool held) { return held ? "holds" : "fails"; }
+
 std::string Format(const char* format, ...) {
   char buf[1024];
   va_list args;

@@ -30,6 +30,11 @@ std::vector<Panel> ClimbFigure(FigureContext& context);       // fig8
 std::vector<Panel> ElasticFigure(FigureContext& context);     // fig9
 std::vector<Panel> BehavioursFigure(FigureContext& context);  // behaviours
 
+// the verdict of `held` criteria out of `of`: all reproduced, some partly, none not reproduced.
+Verdict FromChecks(int held, int of);
+// "holds" or "fails", for the criteria in a panel's reason.
+std::string Holds(bool held);
+
 // printf-style text (for the measured texts).
 std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
 

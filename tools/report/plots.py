@@ -174,11 +174,11 @@ def fig5(out, report):
     for g in range(3):
         m = d["gait"] == g
         t = d["tick"][m] - d["tick"][m][0]
-        axes[0][g].plot(t, d["ctr"][m], color="#333333")
+        axes[0][g].plot(t, d["ctr_R0"][m], color="#333333")
         axes[0][g].set_title("%s gait" % GAITS[g])
-        axes[1][g].plot(t, d["fc"][m], color="#2ca02c")
-        axes[2][g].plot(t, d["rf"][m], color="#1f77b4", label="SARN")
-        axes[2][g].plot(t, d["rf_adaptive_neuron"][m], color="#d62728", lw=0.8, ls="--",
+        axes[1][g].plot(t, d["fc_R0"][m], color="#2ca02c")
+        axes[2][g].plot(t, d["rf_R0"][m], color="#1f77b4", label="SARN")
+        axes[2][g].plot(t, d["rf_adaptive_neuron_R0"][m], color="#d62728", lw=0.8, ls="--",
                         label="adaptive neuron")
         axes[2][g].set_xlabel("ticks (end of the last block)")
     axes[0][0].set_ylabel("(a-c) m_C, CTr\nefference copy")
@@ -188,6 +188,26 @@ def fig5(out, report):
     fig.suptitle("Fig. 5a-i: right front leg R0 (the paper's R1)", fontsize=10)
     fig.tight_layout()
     made.append(save(fig, out, "fig5/fig5a-i.png"))
+    legs = ["R0", "R1", "R2", "L0", "L1", "L2"]
+    fig, axes = plt.subplots(6, 3, figsize=(11, 10), sharey=True)
+    for row, leg in enumerate(legs):
+        for g in range(3):
+            m = d["gait"] == g
+            t = d["tick"][m] - d["tick"][m][0]
+            ax = axes[row][g]
+            ax.plot(t, d["fc_" + leg][m], ":", color="#2ca02c", label="FC")
+            ax.plot(t, d["rf_" + leg][m], color="#1f77b4", lw=1, label="RF, SARN")
+            ax.plot(t, d["rf_adaptive_neuron_" + leg][m], color="#d62728", lw=0.7, ls="--",
+                    label="RF, adaptive neuron")
+            if row == 0:
+                ax.set_title("%s gait" % GAITS[g])
+            if g == 0:
+                ax.set_ylabel(leg)
+    axes[0][0].legend(fontsize=6, loc="lower left")
+    axes[5][1].set_xlabel("ticks (end of each gait's last block of the training walk)")
+    fig.suptitle("Fig. 5, every leg: contact and prediction", fontsize=10)
+    fig.tight_layout()
+    made.append(save(fig, out, "fig5/legs.png"))
     for name, title in (("fig5j", "Fig. 5j: 2 % noise, ticks 300-350"),
                         ("fig5k", "Fig. 5k: input missing, ticks 280-320")):
         d = read_csv(os.path.join(out, "fig5/%s.csv" % name))

@@ -5,12 +5,13 @@
 // the online learning. A block has converged at the first tick after which the norm of its gait's
 // weights stays within kConvergedBand of its value at the end of the block.
 //
-// Fig. 5: the efference copy, the contact and the prediction of R0 in each gait (the last
-// kShownTicks of each gait's last block); the prediction MSE of every leg and gait (SARN and the
-// adaptive neuron, the same walk); the lag of the contact behind the motor signal per gait (the
-// shift L in [0, kMaxLag] that maximizes the correlation of FC(t + L) with -m_C(t) over the
-// gait's last block); and the robustness to 2 % noise for 50 ticks and to a missing input for 40
-// ticks (experiment/robustness.h) on the last tetrapod block, after 300 ticks of warm-up.
+// Fig. 5: the efference copy, the contact and the prediction of every leg in each gait (the last
+// kShownTicks of each gait's last block; the paper shows R0); the prediction MSE of every leg and
+// gait (SARN and the adaptive neuron, the same walk); the lag of the contact behind the motor
+// signal per gait (the shift L in [0, kMaxLag] that maximizes the correlation of FC(t + L) with
+// -m_C(t) over the gait's last block); and the robustness to 2 % noise for 50 ticks and to a
+// missing input for 40 ticks (experiment/robustness.h) on the last tetrapod block, after 300 ticks
+// of warm-up.
 #include <cmath>
 
 #include "sarnwalk/common/error.h"
@@ -133,21 +134,28 @@ Panel WeightsPanel(FigureContext& c) {
   return panel;
 }
 
-// rows of the last kShownTicks of each gait's last block: tick, gait, m_C, FC, RF (SARN), RF of
-// the adaptive neuron.
+// rows of the last kShownTicks of each gait's last block: tick, gait, then per leg m_C, FC, RF
+// (SARN) and the adaptive neuron's RF.
 io::Table SignalRows(const experiment::TrainingResult& sarn, const experiment::TrainingResult& an,
                      const experiment::TrainingParams& tp) {
-  const std::string leg(kLegNames[kLeg]);
-  const io::Table& s = sarn.series;
-  const int ctr = Column(s, "ctr_" + leg), fc = Column(s, "fc_" + leg), rf = Column(s, "rf_" + leg),
-            rf_an = Column(an.series, "rf_" + leg);
-  io::Table t{{"tick", "gait", "ctr", "fc", "rf", "rf_adaptive_neuron"}, {}};
+  io::Table t{{"tick", "gait"}, {}};
+  std::vector<std::pair<const io::Table*, int>> sources;  // the table and column of each value
+  for (const auto leg : kLegNames) {
+    const std::string l(leg);
+    for (const char* what : {"ctr_", "fc_", "rf_"}) {
+      t.columns.push_back(what + l);
+      sources.emplace_back(&sarn.series, Column(sarn.series, what + l));
+    }
+    t.columns.push_back("rf_adaptive_neuron_" + l);
+    sources.emplace_back(&an.series, Column(an.series, "rf_" + l));
+  }
   const long last_cycle = static_cast<long>(tp.gait_block) * 3 * (tp.cycles - 1);
   for (int slot = 0; slot < 3; ++slot) {
     const long end = last_cycle + static_cast<long>(slot + 1) * tp.gait_block;
     for (long k = end - kShownTicks; k < end; ++k) {
-      t.rows.push_back({static_cast<double>(k), static_cast<double>(slot), s.rows[k][ctr],
-                        s.rows[k][fc], s.rows[k][rf], an.series.rows[k][rf_an]});
+      std::vector<double> row = {static_cast<double>(k), static_cast<double>(slot)};
+      for (const auto& [table, column] : sources) row.push_back(table->rows[k][column]);
+      t.rows.push_back(std::move(row));
     }
   }
   return t;
@@ -199,7 +207,7 @@ Panel SignalsPanel(FigureContext& c) {
   p.reason = std::string("criteria: SARN's MSE below 0.1 for every leg and gait (") +
              Holds(accurate) + ") and below the adaptive neuron's in all 18 (" + Holds(all_better) +
              ")";
-  p.images = {"fig5/fig5a-i.png"};
+  p.images = {"fig5/fig5a-i.png", "fig5/legs.png"};
   p.tables = {table};
   return p;
 }

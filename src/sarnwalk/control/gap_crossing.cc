@@ -21,8 +21,9 @@ double Tilt(const GapParams& p, GapState& s) {
 double StepGapCrossing(const GapParams& p, const std::array<LegReflexState, kNumLegs>& legs,
                        GapState& s, neural::LegAdaptation& out) {
   s.signal = 0.5 * (legs[kR0].search_peak_prev + legs[kL0].search_peak_prev);
-  if (!(s.signal > p.threshold || s.counter > 0)) return 0;  // no crossing under way
-  ++s.counter;
+  const bool above = s.signal > p.threshold;
+  if (!above && s.counter == 0) return 0;  // no crossing under way
+  if (above || p.timeout == "every-tick") ++s.counter;
   const double bj = Tilt(p, s);
   for (Leg leg : {kR0, kL0}) {
     const double e = legs[leg].search_peak_prev;

@@ -5,15 +5,23 @@
 //
 //   G = (S_peak_prev(R0) + S_peak_prev(L0)) / 2   (the largest S of each front leg's previous
 //                                                  stance, reflex_leg.h)
-//   while G > theta_gap, and then until the time-outs end it, a counter k counts ticks:
+//   a counter k (0 = no crossing under way) advances by one in every tick with G > theta_gap
+//   and holds its value in the other ticks (timeout = above-threshold, the original gap
+//   controller's counter); with timeout = every-tick it advances in every tick once it is above
+//   0. After the advance, while k > 0:
 //     k <= t_up:              backbone = normal + min(k_bj G, bj_max)     (tilt up)
 //     t_up < k <= t_down:     backbone = normal - down_bj                 (tilt down)
 //     t_down < k <= t_reset:  backbone = normal
 //     k > t_reset:            k = 0 (the next crossing may start)
-//   front legs while k counts: TC forward limit + min(k_tc S_peak_prev, tc_max),
-//                              FTi + min(k_fti S_peak_prev, fti_max)
+//   While k holds (G at or below theta_gap), the phase of k still decides the backbone: in the
+//   tilt-up phase the tilt follows G, so it falls back as G falls (the original controller's
+//   offset G/400 does the same); in the tilt-down phase the backbone stays down until G rises
+//   again and k moves on.
+//   front legs while k > 0: TC forward limit + min(k_tc S_peak_prev, tc_max),
+//                           FTi + min(k_fti S_peak_prev, fti_max)
 // Searching and elevation are off in this mode, as in the original gap controller (reflexes.h).
 #include <array>
+#include <string>
 
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
@@ -34,6 +42,8 @@ struct GapParams {
   double tc_max = 20.0;    // deg, largest extra TC reach
   double fti_gain = 1.5;   // k_fti, deg of tibia extension per unit S_peak_prev (front legs)
   double fti_max = 40.0;   // deg
+  // when k advances: "above-threshold" (in ticks with G > theta_gap only) or "every-tick"
+  std::string timeout = "above-threshold";
 
   template <class V>
   void Visit(V& v) {
@@ -54,6 +64,10 @@ struct GapParams {
       {.unit = "deg", .lo = 0.0, .hi = 100.0, .doc = "tibia extension per unit error"});
     v("fti_max", fti_max,
       {.unit = "deg", .lo = 0.0, .hi = 110.0, .doc = "largest tibia extension"});
+    v("timeout", timeout,
+      {.doc = "when the time-out counter advances: above-threshold (only while the front-leg "
+              "error is above the threshold) or every-tick (every tick of a crossing)",
+       .choices = {"above-threshold", "every-tick"}});
   }
 };
 

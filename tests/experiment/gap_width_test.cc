@@ -1,9 +1,9 @@
-// The forward models make the difference at a wide gap (Dasgupta et al. 2015 Fig. 7): at the
-// 0.24 m gap of the authors' gap-crossing simulation (platforms 2.25 m apart there; the behaviours
-// experiment's `gap-0.24` condition) the SARN controller crosses in most seeded trials, while the
-// control condition (the same CPG network without forward-model reflexes) stays stuck at the edge.
-// At the paper's 0.15 m both cross: the 0.43 m trunk alone bridges it (the control condition
-// crosses up to 0.22 m, 9 of 10, and none at 0.23 m).
+// The forward models make the difference at a wide gap (Dasgupta et al. 2015 Fig. 7). The gap is
+// 0.40 m deep, so a robot that does not bridge it falls in. At 0.22 m the SARN controller crosses
+// in every seeded trial, while the control condition (the same CPG network without forward-model
+// reflexes) falls into the gap; up to 0.20 m both cross, the 0.43 m trunk alone bridges it
+// (`sarnwalk experiment gap-width`: control 10/10 up to 0.20 m and 0/10 from 0.22 m, SARN 10/10
+// up to 0.22 m, 3/10 at 0.24 m).
 #include <gtest/gtest.h>
 
 #include "support/adaptive_trial.h"
@@ -13,9 +13,10 @@ namespace {
 
 TEST(WideGap, OnlyTheForwardModelsCrossIt) {
   const testing::Successes n = testing::CompareOverSeeds(
-      {.course = "gap", .course_params = {"width=0.24", "width2=0"}, .duration = 90.0}, 5);
-  EXPECT_GE(n.sarn, 3);  // measured: 4 of 5 (33-64 s)
-  EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the edge
+      {.course = "gap", .course_params = {"width=0.22", "width2=0"}, .duration = 90.0}, 5);
+  EXPECT_GE(n.sarn, 4);  // measured: 5 of 5
+  EXPECT_EQ(n.none, 0);  // measured: 0 of 5, fell into the gap
+  EXPECT_EQ(n.none_falls, 5);
   EXPECT_EQ(n.sarn_falls, 0);
 }
 

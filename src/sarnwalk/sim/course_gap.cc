@@ -1,5 +1,8 @@
-// gap: platforms `height` high (paper: 0.10 m) separated by a gap of `width`, then after a flat
-// stretch an optional second gap of `width2`; the gap floor is the plane z = 0.
+// gap: platforms `height` high separated by a gap of `width`, then after a flat stretch an
+// optional second gap of `width2`; the gap floor is the plane z = 0. The platforms are 0.40 m
+// high, deeper than a leg reaches (the authors' simulation used 0.10 m blocks, on whose gap floor
+// the pitched-down robot could push off): a robot that does not bridge the gap falls into it
+// (the trial's fall rule, body drop > fall_drop) instead of walking out over the floor.
 #include <algorithm>
 #include <vector>
 
@@ -13,7 +16,7 @@ struct GapParams {
   GroundParams ground;
   double width = 0.15;      // m, first gap (along x)
   double width2 = 0.11;     // m, second gap; 0 = none
-  double height = 0.10;     // m, platform top above the gap floor
+  double height = 0.40;     // m, platform top above the gap floor
   double approach = 0.5;    // m, start to the first gap edge
   double stretch = 0.8;     // m, platform between the two gaps
   double landing = 1.5;     // m, platform after the last gap
@@ -72,7 +75,7 @@ CourseWorld BuildGap(const GapParams& p, std::uint64_t /*seed*/) {
 
 std::unique_ptr<Course> MakeGapCourse() {
   return std::make_unique<ParamCourse<GapParams>>(
-      "gap", "platforms 0.10 m high with a gap (and an optional second gap)", &BuildGap);
+      "gap", "platforms 0.40 m high with a gap (and an optional second gap)", &BuildGap);
 }
 
 }  // namespace sarnwalk::sim

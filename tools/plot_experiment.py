@@ -3,7 +3,8 @@
 
 elastic-terrain: mean success time (min) per elasticity with one-SD whiskers, one panel per forward
 model, in the style of Dasgupta et al. 2015 Fig. 9. behaviours: success rate per course for the
-SARN forward models and for the control condition.
+SARN forward models and for the control condition. gap-width: success rate against the gap width,
+one line per forward model, with the 80 % line of the summary.
 """
 import json
 import sys
@@ -33,6 +34,18 @@ def main(folder):
                 ax.text(i, mean[i] + sd[i], f"{c['successes']}/{c['trials']}", ha="center", va="bottom", fontsize=8)
             ax.set_ylabel("success time (min)")
             ax.set_title(f"({letter}) {'reservoir (SARN)' if model == 'sarn' else 'adaptive neuron'}")
+    elif data["experiment"] == "gap-width":
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        names = {"none": "control (no forward model)", "sarn": "SARN", "adaptive-neuron": "adaptive neuron"}
+        for model in dict.fromkeys(c["forward_model"] for c in conds):
+            cs = sorted((c for c in conds if c["forward_model"] == model), key=lambda c: float(c["width"]))
+            ax.plot([float(c["width"]) for c in cs], [c["successes"] / c["trials"] for c in cs],
+                    marker="o", label=names.get(model, model))
+        ax.axhline(data["summary"]["criterion"], color="k", linestyle="--", linewidth=0.8)
+        ax.set_xlabel("gap width (m)")
+        ax.set_ylabel("success rate")
+        ax.set_ylim(-0.05, 1.05)
+        ax.legend(fontsize=8)
     else:
         courses = []
         for c in conds:

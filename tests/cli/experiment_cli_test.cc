@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/cli_test_util.h"
@@ -15,8 +16,9 @@ using testing::RunCli;
 TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
   auto r = RunCli("experiment jumping");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain, gap-width"),
+      std::string::npos)
       << r.err;
   r = RunCli("experiment behaviours --trials 0");
   EXPECT_EQ(r.exit_code, 2);
@@ -53,6 +55,25 @@ TEST(ExperimentCli, UnstableTrialsMakeANonZeroExitAndAreListed) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("14 of 14 trials did not run to their end"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("flat_sarn_1: unstable: velocity blow-up"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "trials.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// a short gap-width run: the tables, the falls and time-outs per condition and the summary
+TEST(ExperimentCli, GapWidthWritesItsSummary) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("sarnwalk_experiment_gap_width_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto r =
+      RunCli("experiment gap-width --trials 1 --duration 0.2 --no-plot --format json --out " +
+             dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["conditions"].size(), 33u);
+  EXPECT_EQ(j["conditions"][0]["timeouts"], 1);  // 0.2 s: no trial reaches the goal or falls
+  EXPECT_EQ(j["conditions"][0]["falls"], 0);
+  ASSERT_EQ(j["summary"]["forward_models"].size(), 3u);
+  EXPECT_TRUE(j["summary"]["forward_models"][1]["widest_width_m"].is_null());
   EXPECT_TRUE(std::filesystem::exists(dir / "trials.csv"));
   std::filesystem::remove_all(dir);
 }

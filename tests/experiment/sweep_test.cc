@@ -146,7 +146,7 @@ TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
 }
 
 TEST(Experiments, RegistryAndConditionSummaries) {
-  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain");
+  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain, gap-width");
   EXPECT_THROW(FindExperiment("jumping"), UserError);
   // a tiny elastic-terrain plan: 2 models x 3 elasticities x 1 trial, with the control models
   ExperimentParams p;

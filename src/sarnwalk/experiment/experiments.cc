@@ -1,11 +1,13 @@
 #include "sarnwalk/experiment/experiments.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/names.h"
+#include "sarnwalk/experiment/gap_width.h"
 #include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/config.h"
@@ -84,6 +86,33 @@ std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvid
   return out;
 }
 
+// the single gap (width2 = 0) at widths 0.10, 0.12, ..., 0.30 m, without forward models and with
+// each kind of the registry (its own reflex rule under reflex.rule = auto), caterpillar gait and
+// gap backbone (the course's defaults), N trials per width.
+std::vector<SweepTrial> PlanGapWidth(const ExperimentParams& e, const ModelProvider& models) {
+  std::vector<std::string> kinds = {std::string(forward_model::kNoForwardModel)};
+  for (const auto& kind : forward_model::ForwardModelRegistry()) kinds.emplace_back(kind.name);
+  std::vector<SweepTrial> out;
+  for (const std::string& fm : kinds) {
+    for (int i = 0; i <= 10; ++i) {
+      char width[16];
+      std::snprintf(width, sizeof width, "%.2f", 0.10 + 0.02 * i);
+      for (int seed = 1; seed <= e.trials; ++seed) {
+        SweepTrial t;
+        t.id = "gap_" + fm + "_w" + width + "_" + std::to_string(seed);
+        t.labels = {{"forward_model", fm}, {"width", width}};
+        std::vector<std::string> course_params =
+            WithCourseParams({std::string("width=") + width, "width2=0"}, e);
+        t.params = AdaptiveTrial("gap", fm, seed, kGapWidthDuration, e);
+        if (fm != forward_model::kNoForwardModel) t.params.models = models(fm);
+        t.params.course_params = std::move(course_params);
+        out.push_back(std::move(t));
+      }
+    }
+  }
+  return out;
+}
+
 double Json(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
 }
@@ -109,7 +138,10 @@ std::vector<ConditionSummary> Summarize(const ExperimentEntry& experiment,
     ConditionSummary& c = conditions[it->second];
     const TrialResult r = ResultFromJson(records[i].summary);
     ++c.trials;
-    if (r.status == "error" || r.status == "unstable") ++c.errors;
+    const bool error = r.status == "error" || r.status == "unstable";
+    if (error) ++c.errors;
+    if (!r.success && r.fell) ++c.falls;
+    if (!r.success && !r.fell && !error) ++c.timeouts;
     if (r.success) {
       ++c.successes;
       times[it->second].push_back(r.traverse_time_s);
@@ -184,6 +216,11 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
        "uneven terrain at elasticity 1, 5, 10: SARN vs adaptive-neuron forward models (Fig. 9)",
        {"forward_model", "elasticity"},
        &PlanElastic},
+      {"gap-width",
+       "single gap 0.10-0.30 m: no, SARN and adaptive-neuron forward models",
+       {"forward_model", "width"},
+       &PlanGapWidth,
+       &GapWidthSummary},
   };
   return kExperiments;
 }
@@ -268,15 +305,18 @@ std::string ConditionsJson(const ExperimentResult& result) {
     } else {
       j["mean_traverse_time_s"] = number(c.mean_time_s);
     }
+    j["falls"] = c.falls;
+    j["timeouts"] = c.timeouts;
     j["errors"] = c.errors;
     conditions.push_back(j);
   }
-  return nlohmann::json{{"experiment", result.name},
+  nlohmann::json out = {{"experiment", result.name},
                         {"provenance", Provenance()},
                         {"experiment_params", result.params},
-                        {"conditions", conditions}}
-             .dump(2) +
-         "\n";
+                        {"conditions", conditions}};
+  const auto summarize = FindExperiment(result.name).summarize;
+  if (summarize) out["summary"] = summarize(result.conditions);
+  return out.dump(2) + "\n";
 }
 
 }  // namespace sarnwalk::experiment

@@ -9,9 +9,14 @@
 //   elastic-terrain  uneven terrain with 0.08 m blocks at elasticity 1, 5 and 10, tetrapod gait,
 //                    N trials each with the SARN and the adaptive-neuron forward models
 //                    (paper Fig. 9); success time = time to cross the uneven region.
+//   gap-width        one gap (width2 = 0) 0.10-0.30 m wide in steps of 0.02 m, N trials per
+//                    width without forward models and with each kind of the registry; the
+//                    summary gives each kind's widest width crossed in at least 80 % of the
+//                    trials (gap_width.h).
 //
 // Each trial stops at its goal line (stop_at_goal). Conditions are summarized as trials,
-// successes and the mean and standard deviation of the success time over successful trials.
+// successes, falls, time-outs, errors and the mean and standard deviation of the success time over
+// successful trials.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -64,6 +69,8 @@ struct ConditionSummary {
   std::vector<std::pair<std::string, std::string>> labels;  // the condition's labels, in order
   int trials = 0;
   int successes = 0;
+  int falls = 0;           // failed trials that ended in a fall
+  int timeouts = 0;        // failed trials that ran to their end without a fall or an error
   int errors = 0;          // trials that ended with status "error" or "unstable"
   double mean_time_s = 0;  // mean success time over successful trials (NaN if none)
   double sd_time_s = 0;    // sample standard deviation (NaN if fewer than 2)
@@ -87,6 +94,8 @@ struct ExperimentEntry {
   std::string_view doc;
   std::vector<std::string_view> group_by;  // labels that define a condition
   std::vector<SweepTrial> (*plan)(const ExperimentParams&, const ModelProvider&);
+  // what the experiment concludes from its conditions (conditions.json "summary"); none if null
+  nlohmann::json (*summarize)(const std::vector<ConditionSummary>&) = nullptr;
 };
 
 const std::vector<ExperimentEntry>& ExperimentRegistry();
@@ -111,7 +120,8 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
 // the reason says why a failed trial failed: its fall or instability, or "timeout: goal not
 // reached in T s" for one that ran to its end (commas, quotes and line breaks in it become ';').
 std::string TrialsCsv(const ExperimentResult& result);
-// {"experiment": name, "conditions": [{labels..., "trials", "successes", ...}]}; the time fields
+// {"experiment": name, "conditions": [{labels..., "trials", "successes", "falls", "timeouts",
+// "errors", ...}], "summary": the experiment's summary, if it has one}; the time fields
 // are named for what each experiment measures (mean_traverse_time_s for behaviours;
 // mean_success_time_s and sd_success_time_s for elastic-terrain).
 std::string ConditionsJson(const ExperimentResult& result);

@@ -113,24 +113,24 @@ TEST(FlatCourse, IsLevelAndGoalIsLength) {
   EXPECT_DOUBLE_EQ(w.goal_x, 3.0);
 }
 
-TEST(GapCourse, DefaultHasTwoGapsOfTheStatedWidthsBetweenPlatforms10cmHigh) {
+TEST(GapCourse, DefaultHasTwoGapsOfTheStatedWidthsBetweenPlatforms40cmHigh) {
   const CourseWorld w = Build("gap");
   Probe p(w);
-  EXPECT_NEAR(p.Height(0.0), 0.10, 1e-9);
+  EXPECT_NEAR(p.Height(0.0), 0.40, 1e-9);
   const auto gaps = LowIntervals(p, -0.5, 4.0, 0.05, kDx);
   ASSERT_EQ(gaps.size(), 2u);
   EXPECT_NEAR(gaps[0].second - gaps[0].first, 0.15, 2 * kDx);
   EXPECT_NEAR(gaps[1].second - gaps[1].first, 0.11, 2 * kDx);
   EXPECT_NEAR(gaps[0].first, 0.5, 2 * kDx);                   // approach
   EXPECT_NEAR(gaps[1].first - gaps[0].second, 0.8, 2 * kDx);  // stretch between the gaps
-  // gap floor is the ground plane, platforms 0.10 m above it
+  // gap floor is the ground plane, platforms 0.40 m above it (deeper than a leg reaches)
   EXPECT_NEAR(p.Height(0.5 * (gaps[0].first + gaps[0].second)), 0.0, 1e-9);
-  EXPECT_NEAR(p.Height(gaps[0].second + 0.1), 0.10, 1e-9);
-  EXPECT_NEAR(p.Height(gaps[1].second + 0.1), 0.10, 1e-9);
+  EXPECT_NEAR(p.Height(gaps[0].second + 0.1), 0.40, 1e-9);
+  EXPECT_NEAR(p.Height(gaps[1].second + 0.1), 0.40, 1e-9);
   EXPECT_NEAR(w.region_end_x, gaps[1].second, 2 * kDx);
   EXPECT_GT(w.goal_x, w.region_end_x);
-  EXPECT_NEAR(p.Height(w.goal_x + 0.3), 0.10, 1e-9);  // the landing continues past the goal
-  EXPECT_DOUBLE_EQ(w.ground_z, 0.10);
+  EXPECT_NEAR(p.Height(w.goal_x + 0.3), 0.40, 1e-9);  // the landing continues past the goal
+  EXPECT_DOUBLE_EQ(w.ground_z, 0.40);
 }
 
 TEST(GapCourse, Width2ZeroDisablesTheSecondGapAndWidthIsSettable) {

@@ -267,7 +267,7 @@ def fig7(out, report):
     made = [frames(out, "fig7", "gap")]
     d = read_csv(os.path.join(out, "fig7/gap/series.csv"))
     n = panel_numbers(report, "fig7-timing")
-    events = [n.get("up_tick"), n.get("down_tick"), n.get("normal_tick"), n.get("second_up_tick")]
+    events = [n.get("up_tick"), n.get("down_tick"), n.get("normal_tick"), n.get("second_gap_tick")]
     t = np.arange(len(d["time_s"]))
     fig, axes = plt.subplots(5, 1, figsize=(9, 9), sharex=True)
     axes[0].plot(t, d["search_R0"], color="k", lw=0.8, label="accumulated error S")
@@ -373,8 +373,30 @@ def behaviours(out, report):
     return [save(fig, out, "behaviours/behaviours.png")]
 
 
+def gap_width(out, report):
+    counts = json.load(open(os.path.join(out, "gap-width/counts.json")))
+    fig, ax = plt.subplots(figsize=(8, 3.8))
+    for fm, label in (("sarn", "SARN forward models"), ("adaptive-neuron", "adaptive neuron"),
+                      ("none", "none (control condition)")):
+        rows = sorted((float(c["width"]), c) for c in counts if c["forward_model"] == fm)
+        w = np.array([r[0] for r in rows])
+        rate = np.array([r[1]["successes"] / r[1]["trials"] for r in rows])
+        lo = rate - np.array([r[1]["success_ci95"][0] for r in rows])
+        hi = np.array([r[1]["success_ci95"][1] for r in rows]) - rate
+        ax.errorbar(w, rate, yerr=[lo, hi], marker="o", capsize=3, color=COLORS[fm], label=label)
+    ax.axhline(0.8, ls=":", color="k", lw=1, label="80 %: counts as crossed")
+    ax.axvline(0.15, ls="--", color="#555555", lw=1, label="the paper's maximum, 0.15 m")
+    ax.set_xlabel("gap width (m), platforms 0.40 m deep")
+    ax.set_ylabel("success rate (95 % Wilson interval)")
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_title("The widest gap: %d seeds per width" % counts[0]["trials"])
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return [save(fig, out, "gap-width/gap-width.png")]
+
+
 PLOTS = {"fig3": fig3, "fig4": fig4, "fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8,
-         "fig9": fig9, "behaviours": behaviours}
+         "fig9": fig9, "gap-width": gap_width, "behaviours": behaviours}
 
 
 def main(argv):

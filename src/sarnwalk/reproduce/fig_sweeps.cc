@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/experiment/gap_width.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/reproduce/figures.h"
 #include "sarnwalk/reproduce/stats.h"
@@ -223,6 +224,46 @@ std::vector<Panel> BehavioursFigure(FigureContext& c) {
   out.front().tables = {
       CountsTable(counts, "every course, " + std::to_string(trials) + " seeds per condition")};
   return out;
+}
+
+std::vector<Panel> GapWidthFigure(FigureContext& c) {
+  const int trials = Trials(c);
+  const auto result = RunNamed(c, "gap-width", "gap-width", trials);
+  const auto counts = Count(result);
+  WriteCounts(c, "gap-width", counts);
+  const nlohmann::json summary = experiment::GapWidthSummary(result.conditions);
+  const auto widest = [&](const std::string& kind) {
+    for (const auto& m : summary["forward_models"]) {
+      if (m["forward_model"] == kind && m["widest_width_m"].is_number()) {
+        return m["widest_width_m"].get<double>();
+      }
+    }
+    return 0.0;  // not even the narrowest width
+  };
+  const double sarn = widest("sarn"), none = widest("none"), an = widest("adaptive-neuron");
+  Panel p;
+  p.id = "gap-width-widest";
+  p.title = "the widest gap crossed (single gap, platforms 0.40 m deep)";
+  p.paper =
+      "15 cm is the maximum cross-able gap, 44 % of the body length, crossed with the "
+      "reservoir forward models";
+  p.numbers = {{"summary", summary}, {"trials", trials}};
+  p.measured = Format(
+      "widest width crossed in at least %.0f %% of %d trials: SARN %.2f m (%.0f %% "
+      "of the trunk), no forward model %.2f m, adaptive neuron %.2f m",
+      100 * experiment::kGapCrossedShare, trials, sarn, 100 * sarn / experiment::kTrunkLength, none,
+      an);
+  const bool crosses = sarn >= 0.15 - 1e-9, maximum = sarn <= 0.17 + 1e-9,
+             needed = none < sarn - 1e-9;
+  p.verdict = FromChecks(crosses + maximum + needed, 3);
+  p.reason = "criteria: SARN crosses 15 cm (" + Holds(crosses) +
+             "); nothing more than one 2 cm step wider (" + Holds(maximum) +
+             "); the control condition's widest gap is narrower than SARN's (" + Holds(needed) +
+             "). A width counts as crossed at 80 % of its trials; 0 m means not even the "
+             "narrowest (0.10 m)";
+  p.images = {"gap-width/gap-width.png"};
+  p.tables = {CountsTable(counts, "every width, " + std::to_string(trials) + " seeds each")};
+  return {p};
 }
 
 }  // namespace sarnwalk::reproduce

@@ -4,10 +4,10 @@
 // beyond its border) and the accumulated errors on the patch against those on the flat floor
 // after it (mean over legs and ticks of S + |E|; the walk goes on for kAfterRough s after leaving).
 //
-// Fig. 7 (two gaps): the crossings of the gap controller (control/gap_crossing.h), read from its
-// counter k: a crossing starts where k = 1 (tilt up), turns down at k = t_up + 1 and returns to
-// normal at k = t_down + 1; a crossing belongs to the second gap if the body has passed the far
-// edge of the first gap when it starts.
+// Fig. 7 (two gaps, deep platforms): the first crossing of the gap controller
+// (control/gap_crossing.h), read from its counter k: it starts where k = 1 (tilt up), turns down
+// at k = t_up + 1 and returns to normal at k = t_down + 1; the second gap is where the gap signal
+// rises above its threshold again once the body has passed the first gap.
 //
 // Fig. 8 (obstacle, stairs): success and the backbone's range of motion (degrees, 1 normalized
 // = 45 deg) driven by the range sensors.
@@ -109,73 +109,91 @@ std::vector<Panel> Rough(FigureContext& c) {
   return {cross, err};
 }
 
-struct Crossing {
-  long up = -1, down = -1, normal = -1;
-  double x = 0;           // body x at the start
-  double max_deg = -1e9;  // highest backbone angle, deg
+// the first crossing's events (ticks where the counter k becomes 1, t_up + 1, t_down + 1; -1 if
+// never) and the second gap's: the first tick after the first crossing at which the body has
+// passed the first gap and the gap signal G is above its threshold again (the front feet find no
+// ground); the highest backbone angle (deg) over t_down ticks from each.
+struct GapEvents {
+  long up = -1, down = -1, normal = -1, second = -1;
+  double max1_deg = NAN, max2_deg = NAN;
 };
 
-std::vector<Crossing> Crossings(const FigureWalk& w, int t_up, int t_down) {
+double MaxDeg(const std::vector<double>& bj, long from, long n) {
+  double m = NAN;
+  for (long t = from; from >= 0 && t < from + n && t < static_cast<long>(bj.size()); ++t) {
+    m = std::isnan(m) ? kBackboneDeg * bj[t] : std::max(m, kBackboneDeg * bj[t]);
+  }
+  return m;
+}
+
+GapEvents FindGapEvents(const FigureWalk& w, const control::GapParams& gap, double gap1_far) {
   const auto k = SeriesColumn(w.result, "gap_counter");
+  const auto g = SeriesColumn(w.result, "gap_signal");
   const auto x = SeriesColumn(w.result, "x");
   const auto bj = SeriesColumn(w.result, "angle_BJ");
-  std::vector<Crossing> out;
-  for (std::size_t t = 1; t < k.size(); ++t) {
-    if (k[t] == 1 && k[t - 1] == 0) out.push_back({static_cast<long>(t), -1, -1, x[t]});
-    if (out.empty()) continue;
-    if (k[t] == t_up + 1) out.back().down = static_cast<long>(t);
-    if (k[t] == t_down + 1) out.back().normal = static_cast<long>(t);
-    if (k[t] > 0) out.back().max_deg = std::max(out.back().max_deg, kBackboneDeg * bj[t]);
+  GapEvents e;
+  for (long t = 1; t < static_cast<long>(k.size()); ++t) {
+    if (e.up < 0 && k[t] == 1 && k[t - 1] == 0) e.up = t;
+    if (e.up >= 0 && e.down < 0 && k[t] == gap.t_up + 1) e.down = t;
+    if (e.up >= 0 && e.normal < 0 && k[t] == gap.t_down + 1) e.normal = t;
+    const long after = e.normal >= 0 ? e.normal : e.up + gap.t_down;
+    if (e.up >= 0 && e.second < 0 && t > after && x[t] > x[0] + gap1_far && g[t] > gap.threshold) {
+      e.second = t;
+    }
   }
-  return out;
+  e.max1_deg = MaxDeg(bj, e.up, gap.t_down);
+  e.max2_deg = MaxDeg(bj, e.second, gap.t_down);
+  return e;
 }
 
 std::vector<Panel> Gap(FigureContext& c) {
   experiment::TrialParams p = WalkParams(c, "gap", 300.0);
   const FigureWalk w = RunWalk(c, p, "fig7", "gap", true);
-  const auto all = Crossings(w, p.gap.t_up, p.gap.t_down);
   const double gap1_far = Param(w, "approach") + Param(w, "width");
-  const Crossing none;
-  const Crossing& first = all.empty() ? none : all.front();
-  const Crossing* second = nullptr;
-  for (const auto& cr : all) {
-    if (!second && cr.x > w.result.series.rows[0][1] + gap1_far) second = &cr;
-  }
+  const GapEvents e = FindGapEvents(w, p.gap, gap1_far);
+  const double normal_deg = kBackboneDeg * SeriesColumn(w.result, "angle_BJ")[1];
   Panel cross, timing;
   cross.id = "fig7-crossing";
   cross.title = "crossing the 15 cm and the 11 cm gap";
   cross.paper =
       "with the caterpillar gait the robot crosses a 15 cm gap and then an 11 cm gap; "
       "for the smaller gap the backbone rises less";
-  const bool smaller = second && second->max_deg < first.max_deg;
+  // the backbone tilts at a gap when it rises more than 2 deg above its start position
+  const bool tilts2 = e.max2_deg > normal_deg + 2.0;
+  const bool smaller = tilts2 && e.max2_deg < e.max1_deg;
   cross.numbers = {{"success", w.result.success},
                    {"traverse_time_s", Num(w.result.traverse_time_s)},
-                   {"crossings", all.size()},
-                   {"max_backbone_deg_gap1", Num(first.max_deg)},
-                   {"max_backbone_deg_gap2", Num(second ? second->max_deg : NAN)}};
+                   {"height_m", Param(w, "height")},
+                   {"max_backbone_deg_gap1", Num(e.max1_deg)},
+                   {"max_backbone_deg_gap2", Num(e.max2_deg)},
+                   {"backbone_start_deg", normal_deg}};
   cross.measured = Format(
-      "%s (seed 1, %.1f s); %zu backbone crossings; highest backbone angle %.1f deg at "
-      "the first gap, %.1f deg at the second",
+      "%s (seed 1, %.1f s, platforms %.2f m high); highest backbone angle %.1f deg at the "
+      "first gap, %.1f deg at the second (%.1f at the start)",
       w.result.success ? "crossed both gaps" : ("failed: " + w.result.reason).c_str(),
-      w.result.traverse_time_s, all.size(), first.max_deg, second ? second->max_deg : NAN);
+      w.result.traverse_time_s, Param(w, "height"), e.max1_deg, e.max2_deg, normal_deg);
   cross.verdict = w.result.success && smaller ? Verdict::kReproduced
                   : w.result.success          ? Verdict::kPartly
                                               : Verdict::kNotReproduced;
   cross.reason = "criteria: both gaps crossed (" + Holds(w.result.success) +
-                 "); a lower backbone peak at the smaller gap (" + Holds(smaller) +
-                 "). The counts over seeds, and the control condition, are in the behaviours "
-                 "table";
+                 "); the backbone tilts at the smaller gap too, less than at the first (" +
+                 Holds(smaller) +
+                 "). The counter of the gap controller counts only while the error is above "
+                 "its threshold, as in the authors' controller, and restarts 200 counts after "
+                 "a crossing began; if those counts are not used up, the second gap starts no "
+                 "tilt of its own. The counts over seeds, the control condition and the widest "
+                 "gap crossed are in the behaviours table and `experiment gap-width`";
   timing.id = "fig7-timing";
   timing.title = "backbone timing";
   timing.paper =
       "the backbone tilts up step by step at about 680-850 ticks, is moved down at "
       "about 850, back to normal (-2 deg) at about 900; the second gap at about 2100";
-  const long up = first.down - first.up, down = first.normal - first.down;
-  const long interval = second ? second->up - first.up : -1;
-  timing.numbers = {{"up_tick", first.up},
-                    {"down_tick", first.down},
-                    {"normal_tick", first.normal},
-                    {"second_up_tick", second ? second->up : -1},
+  const long up = e.down - e.up, down = e.normal - e.down;
+  const long interval = e.second >= 0 ? e.second - e.up : -1;
+  timing.numbers = {{"up_tick", e.up},
+                    {"down_tick", e.down},
+                    {"normal_tick", e.normal},
+                    {"second_gap_tick", e.second},
                     {"up_ticks", up},
                     {"down_ticks", down},
                     {"gap_to_gap_ticks", interval},
@@ -183,27 +201,26 @@ std::vector<Panel> Gap(FigureContext& c) {
                     {"paper_down_ticks", 50},
                     {"paper_gap_to_gap_ticks", 1420}};
   timing.measured = Format(
-      "up at tick %ld, down at %ld, normal at %ld; second gap at %ld: up for "
-      "%ld ticks (paper about 170), down for %ld (paper about 50), %ld "
-      "ticks from gap to gap (paper about 1420)",
-      first.up, first.down, first.normal, second ? second->up : -1L, up, down, interval);
+      "up at tick %ld, down at %ld, normal at %ld; the front feet lose ground at the second gap "
+      "at %ld: up for %ld ticks (paper about 170), down for %ld (paper about 50), %ld ticks from "
+      "gap to gap (paper about 1420)",
+      e.up, e.down, e.normal, e.second, up, down, interval);
   const auto near = [](double v, double paper) { return v > 0.7 * paper && v < 1.3 * paper; };
   const int held = near(up, 170) + near(down, 50) + near(interval, 1420);
   timing.verdict = FromChecks(held, 3);
   timing.reason = Format(
-      "criteria: each duration within 30 %% of the paper's (up %s, down %s, "
-      "gap to gap %s). The durations are the gap controller's time-outs "
-      "(t_up %d, t_down %d ticks), counted from the start of the crossing on "
-      "every tick; the paper's platforms and distances are not given, so the "
-      "absolute ticks are not comparable",
+      "criteria: each duration within 30 %% of the paper's (up %s, down %s, gap to gap %s). "
+      "The durations are the gap controller's time-outs (t_up %d, t_down %d counts), which "
+      "count only while the error is above its threshold; the paper's platforms and distances "
+      "are not given, so the absolute ticks are not comparable",
       Holds(near(up, 170)).c_str(), Holds(near(down, 50)).c_str(),
       Holds(near(interval, 1420)).c_str(), p.gap.t_up, p.gap.t_down);
   const double dt = p.sim.control_period;
-  std::vector<Frame> frames = {{std::max(0.0, (first.up - 60) * dt), "1: approach"},
-                               {(first.up + 60) * dt, "2: backbone up"},
-                               {(first.down + 10) * dt, "3: backbone down"},
-                               {(first.normal + 60) * dt, "4: normal"}};
-  if (second) frames.push_back({(second->up + 60) * dt, "5: second gap"});
+  std::vector<Frame> frames = {{std::max(0.0, (e.up - 60) * dt), "1: approach"},
+                               {(e.up + 60) * dt, "2: backbone up"},
+                               {(e.down + 10) * dt, "3: backbone down"},
+                               {(e.normal + 60) * dt, "4: normal"}};
+  if (e.second >= 0) frames.push_back({(e.second + 40) * dt, "5: second gap"});
   p.duration = std::max(p.duration, frames.back().time_s + 1.0);
   // the video (full mode): R0's prediction and contact, its accumulated error and the maximum of
   // the previous step, and the backbone angle, as the paper's supplementary videos

@@ -16,6 +16,7 @@ const std::vector<FigureEntry>& FigureRegistry() {
       {"fig8", "Fig. 8: climbing a 15 cm obstacle and stairs", ClimbFigure},
       {"fig9", "Fig. 9: uneven terrain of three elasticities, SARN against the adaptive neuron",
        ElasticFigure},
+      {"gap-width", "The widest gap: single gaps of 0.10-0.30 m", GapWidthFigure},
       {"behaviours", "Behaviours: every course with and without forward models", BehavioursFigure},
   };
   return kFigures;

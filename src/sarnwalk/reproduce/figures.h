@@ -12,6 +12,7 @@
 //   fig7        the two gaps: accumulated error, backbone and front-leg joints, frames, timing
 //   fig8        the 0.15 m obstacle and the stairs: backbone and range signals, frames
 //   fig9        the elasticity comparison (experiment elastic-terrain)
+//   gap-width   the widest single gap each forward model crosses (experiment gap-width)
 //   behaviours  every course with and without forward models (experiment behaviours)
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ std::vector<Panel> RoughFigure(FigureContext& context);       // fig6
 std::vector<Panel> GapFigure(FigureContext& context);         // fig7
 std::vector<Panel> ClimbFigure(FigureContext& context);       // fig8
 std::vector<Panel> ElasticFigure(FigureContext& context);     // fig9
+std::vector<Panel> GapWidthFigure(FigureContext& context);    // gap-width
 std::vector<Panel> BehavioursFigure(FigureContext& context);  // behaviours
 
 // the verdict of `held` criteria out of `of`: all reproduced, some partly, none not reproduced.

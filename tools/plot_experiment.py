@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Plots an experiment folder written by `sarnwalk experiment NAME --out DIR` into DIR/plot.png.
 
-elastic-terrain: mean success time (min) per elasticity with one-SD whiskers, one panel per forward
-model, in the style of Dasgupta et al. 2015 Fig. 9. behaviours: success rate per course for the
+elastic-terrain: Kaplan-Meier curves of the success time per elasticity, one line per arm (forward
+model / reflex rule), in plot.png, and box plots of the success times per arm in boxes.png, both
+with the paper's Fig. 9 statement. behaviours: success rate per course for the
 SARN forward models and for the control condition.
 """
+import csv
 import json
 import sys
 
@@ -14,44 +16,79 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+ARM_STYLE = {"sarn": "-", "adaptive-neuron": "--", "none": ":"}
+RULE_COLOR = {"dead-band": "C0", "manoonpong2013": "C1", "dasgupta2015": "C2", "none": "0.4"}
+PAPER = "paper (Fig. 9): SARN about 25 % faster than the adaptive neuron on every surface"
+
+
+def arm_name(c):
+    return "none" if c["forward_model"] == "none" else f"{c['forward_model']} / {c['reflex_rule']}"
+
+
+def elastic(folder, conds):
+    """plot.png: Kaplan-Meier curves of the success time per elasticity, one line per arm;
+    boxes.png: success times per arm and elasticity (failures: the count below each box)."""
+    rough = [c for c in conds if c["course"] == "rough"]
+    es = sorted({c["elasticity"] for c in rough})
+    fig, axes = plt.subplots(1, len(es), figsize=(5 * len(es), 4), sharey=True)
+    for ax, e in zip(axes, es):
+        for c in (c for c in rough if c["elasticity"] == e):
+            t = [p[0] for p in c["survival"]] + [c["tau_s"]]
+            s = [p[1] for p in c["survival"]]
+            s.append(s[-1])
+            ax.step(t, s, where="post", ls=ARM_STYLE[c["forward_model"]],
+                    color=RULE_COLOR[c["reflex_rule"]], label=arm_name(c) + (" (own)" if c["registry_pairing"] else ""))
+        ax.set_title(f"elasticity {e:g}")
+        ax.set_xlabel("time (s)")
+    axes[0].set_ylabel("fraction not yet across (Kaplan-Meier)")
+    axes[-1].legend(fontsize=7, loc="lower left")
+    fig.suptitle(PAPER, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(f"{folder}/plot.png", dpi=100)
+    trials = [r for r in csv.DictReader(open(f"{folder}/trials.csv")) if r["course"] == "rough"]
+    arms = [arm_name(c) for c in rough if c["elasticity"] == es[0]]
+    fig, axes = plt.subplots(len(es), 1, figsize=(10, 3 * len(es)), sharex=True)
+    for ax, e in zip(axes, es):
+        data, notes = [], []
+        for arm in arms:
+            rs = [r for r in trials if float(r["elasticity"]) == e and
+                  ("none" if r["forward_model"] == "none" else f"{r['forward_model']} / {r['reflex_rule']}") == arm]
+            data.append([float(r["traverse_time_s"]) for r in rs if r["success"] == "1"])
+            notes.append(f"{len(data[-1])}/{len(rs)}")
+        ax.boxplot([d if d else [float("nan")] for d in data], labels=arms)
+        for i, n in enumerate(notes):
+            ax.text(i + 1, 1.0, n, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=8)
+        ax.set_ylabel(f"success time (s)\nelasticity {e:g}")
+    axes[-1].tick_params(axis="x", labelrotation=20, labelsize=8)
+    fig.suptitle(PAPER + "; numbers: successes / trials", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(f"{folder}/boxes.png", dpi=100)
+
+
 def main(folder):
     data = json.load(open(f"{folder}/conditions.json"))
     conds = data["conditions"]
     if data["experiment"] == "elastic-terrain":
-        models = sorted({c["forward_model"] for c in conds}, key=lambda m: m != "sarn")
-        # one y scale for both panels, so the bars compare across models
-        fig, axes = plt.subplots(1, len(models), figsize=(4.5 * len(models), 3.6), sharey=True)
-        for ax, model, letter in zip(axes, models, "ab"):
-            cs = sorted((c for c in conds if c["forward_model"] == model), key=lambda c: c["elasticity"])
-            names = {1.0: "hard\n(1.0)", 5.0: "moderate\n(5.0)", 10.0: "high\n(10.0)"}
-            x = range(len(cs))
-            mean = [(c["mean_success_time_s"] or 0) / 60 for c in cs]
-            sd = [(c["sd_success_time_s"] or 0) / 60 for c in cs]
-            ax.bar(x, mean, yerr=sd, capsize=6, color="0.6", edgecolor="k")
-            ax.set_xticks(list(x), [names.get(c["elasticity"], str(c["elasticity"])) for c in cs])
-            for i, c in enumerate(cs):
-                ax.text(i, mean[i] + sd[i], f"{c['successes']}/{c['trials']}", ha="center", va="bottom", fontsize=8)
-            ax.set_ylabel("success time (min)")
-            ax.set_title(f"({letter}) {'reservoir (SARN)' if model == 'sarn' else 'adaptive neuron'}")
-    else:
-        courses = []
-        for c in conds:
-            if c["course"] not in courses:
-                courses.append(c["course"])
-        fig, ax = plt.subplots(figsize=(7, 3.6))
-        width = 0.38
-        for k, (model, color) in enumerate([("sarn", "C0"), ("none", "0.7")]):
-            rate = []
-            for course in courses:
-                c = next(c for c in conds if c["course"] == course and c["forward_model"] == model)
-                rate.append(c["successes"] / c["trials"])
-            ax.bar([i + (k - 0.5) * width for i in range(len(courses))], rate, width,
-                   label="SARN forward models" if model == "sarn" else "control (no forward model)",
-                   color=color, edgecolor="k")
-        ax.set_xticks(range(len(courses)), courses)
-        ax.set_ylabel("success rate")
-        ax.set_ylim(0, 1.25)  # room above the bars for the legend
-        ax.legend(fontsize=8, loc="upper center", ncol=2)
+        elastic(folder, conds)
+        return
+    courses = []
+    for c in conds:
+        if c["course"] not in courses:
+            courses.append(c["course"])
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    width = 0.38
+    for k, (model, color) in enumerate([("sarn", "C0"), ("none", "0.7")]):
+        rate = []
+        for course in courses:
+            c = next(c for c in conds if c["course"] == course and c["forward_model"] == model)
+            rate.append(c["successes"] / c["trials"])
+        ax.bar([i + (k - 0.5) * width for i in range(len(courses))], rate, width,
+               label="SARN forward models" if model == "sarn" else "control (no forward model)",
+               color=color, edgecolor="k")
+    ax.set_xticks(range(len(courses)), courses)
+    ax.set_ylabel("success rate")
+    ax.set_ylim(0, 1.25)  # room above the bars for the legend
+    ax.legend(fontsize=8, loc="upper center", ncol=2)
     fig.tight_layout()
     fig.savefig(f"{folder}/plot.png", dpi=100)
 

@@ -43,6 +43,8 @@ std::string ConditionsText(const experiment::ExperimentResult& r) {
                   c.errors ? ("   (" + std::to_string(c.errors) + " errors)").c_str() : "");
     out += buf;
   }
+  const auto& entry = experiment::FindExperiment(r.name);
+  if (entry.analysis_text != nullptr) out += entry.analysis_text(r);
   return out;
 }
 

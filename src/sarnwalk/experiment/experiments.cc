@@ -1,11 +1,13 @@
 #include "sarnwalk/experiment/experiments.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/names.h"
+#include "sarnwalk/experiment/elastic_analysis.h"
 #include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/config.h"
@@ -62,22 +64,58 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
   return out;
 }
 
+// elastic-terrain refuses a rule override: the rule is one of its factors.
+void RequireAutoRule(const TrialParams& p) {
+  for (const std::string* rule :
+       {&p.reflex.rule, &p.reflex.rule_sarn, &p.reflex.rule_adaptive_neuron}) {
+    if (*rule != "auto") {
+      throw UserError("reflex rule '" + *rule +
+                      "' cannot be set in elastic-terrain: the reflex rule is one of its factors "
+                      "(every forward model runs with every rule)");
+    }
+  }
+}
+
+// one trial of arm `arm` on `course` at `elasticity` (without its models).
+SweepTrial ElasticTrial(const ElasticArm& arm, const std::string& course,
+                        const std::string& elasticity, int seed, const ExperimentParams& e) {
+  const bool flat = course == "flat";
+  SweepTrial t;
+  t.id = course + "_" + arm.forward_model + "_" + arm.reflex_rule + "_e" + elasticity + "_" +
+         std::to_string(seed);
+  t.labels = {{"course", course},
+              {"forward_model", arm.forward_model},
+              {"reflex_rule", arm.reflex_rule},
+              {"elasticity", elasticity}};
+  std::vector<std::string> condition = {std::string("elasticity=") + elasticity};
+  if (!flat) condition.insert(condition.begin(), "max_height=0.08");
+  std::vector<std::string> course_params = WithCourseParams(condition, e);
+  t.params = AdaptiveTrial(course, arm.forward_model, seed, 300, e);
+  RequireAutoRule(t.params);
+  if (flat) {  // a fixed walk, whatever --duration says: the arm's speed
+    t.params.duration = kElasticFlatDuration;
+    t.params.stop_at_goal = false;
+  }
+  if (arm.forward_model != forward_model::kNoForwardModel) t.params.reflex.rule = arm.reflex_rule;
+  t.params.gait = "tetrapod";
+  t.params.course_params = std::move(course_params);
+  return t;
+}
+
 std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvider& models) {
   std::vector<SweepTrial> out;
-  for (const auto& kind : forward_model::ForwardModelRegistry()) {
-    const std::string fm(kind.name);
-    for (const char* elasticity : {"1", "5", "10"}) {
-      for (int seed = 1; seed <= e.trials; ++seed) {
-        SweepTrial t;
-        t.id = std::string("rough_") + fm + "_e" + elasticity + "_" + std::to_string(seed);
-        t.labels = {{"forward_model", fm}, {"elasticity", elasticity}};
-        std::vector<std::string> course_params =
-            WithCourseParams({"max_height=0.08", std::string("elasticity=") + elasticity}, e);
-        t.params = AdaptiveTrial("rough", fm, seed, 300, e);
-        t.params.models = models(fm);
-        t.params.gait = "tetrapod";
-        t.params.course_params = std::move(course_params);
-        out.push_back(std::move(t));
+  for (const ElasticArm& arm : ElasticArms()) {
+    for (const char* course : {"rough", "flat"}) {
+      const int seeds =
+          std::string(course) == "flat" ? std::min(e.trials, kElasticFlatSeeds) : e.trials;
+      for (const char* elasticity : {"1", "5", "10"}) {
+        for (int seed = 1; seed <= seeds; ++seed) {
+          SweepTrial t = ElasticTrial(arm, course, elasticity, seed, e);
+          if (arm.forward_model != forward_model::kNoForwardModel) {
+            t.params.models = models(arm.forward_model);
+          }
+          out.push_back(std::move(t));
+        }
       }
     }
   }
@@ -181,9 +219,12 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
        {"course", "forward_model"},
        &PlanBehaviours},
       {"elastic-terrain",
-       "uneven terrain at elasticity 1, 5, 10: SARN vs adaptive-neuron forward models (Fig. 9)",
-       {"forward_model", "elasticity"},
-       &PlanElastic},
+       "uneven terrain at elasticity 1, 5, 10: forward model x reflex rule, and the same arms on "
+       "flat ground (Fig. 9)",
+       {"course", "forward_model", "reflex_rule", "elasticity"},
+       &PlanElastic,
+       &ElasticAnalysisJson,
+       &ElasticAnalysisText},
   };
   return kExperiments;
 }
@@ -271,12 +312,18 @@ std::string ConditionsJson(const ExperimentResult& result) {
     j["errors"] = c.errors;
     conditions.push_back(j);
   }
-  return nlohmann::json{{"experiment", result.name},
+  nlohmann::json out = {{"experiment", result.name},
                         {"provenance", Provenance()},
                         {"experiment_params", result.params},
-                        {"conditions", conditions}}
-             .dump(2) +
-         "\n";
+                        {"conditions", conditions}};
+  const ExperimentEntry& entry = FindExperiment(result.name);
+  if (entry.analysis != nullptr) {  // its per-condition fields and its comparisons
+    const nlohmann::json analysis = entry.analysis(result);
+    for (size_t k = 0; k < conditions.size(); ++k)
+      out["conditions"][k].update(analysis["conditions"][k]);
+    out["comparisons"] = analysis["comparisons"];
+  }
+  return out.dump(2) + "\n";
 }
 
 }  // namespace sarnwalk::experiment

@@ -7,8 +7,12 @@
 //                    (seeds 1..N), with the SARN forward models and with none (the control
 //                    condition: the same CPG network, no forward-model reflexes).
 //   elastic-terrain  uneven terrain with 0.08 m blocks at elasticity 1, 5 and 10, tetrapod gait,
-//                    N trials each with the SARN and the adaptive-neuron forward models
-//                    (paper Fig. 9); success time = time to cross the uneven region.
+//                    N trials each (paper Fig. 9; success time = time to cross the uneven
+//                    region), factorial: forward model (sarn, adaptive-neuron) x reflex rule
+//                    (dead-band, manoonpong2013, dasgupta2015), plus the control condition (no
+//                    forward model, no rule); a rule has the same gains with either model. The
+//                    same arms walk the flat course too (elastic_analysis.h: its seeds and
+//                    duration), for each arm's own speed. Statistics: elastic_analysis.h.
 //
 // Each trial stops at its goal line (stop_at_goal). Conditions are summarized as trials,
 // successes and the mean and standard deviation of the success time over successful trials.
@@ -87,6 +91,11 @@ struct ExperimentEntry {
   std::string_view doc;
   std::vector<std::string_view> group_by;  // labels that define a condition
   std::vector<SweepTrial> (*plan)(const ExperimentParams&, const ModelProvider&);
+  // optional: the experiment's own statistics, {"conditions": [fields added to each condition,
+  // in the order of ExperimentResult::conditions], "comparisons": [...]} for conditions.json,
+  // and their table for the command's text output
+  nlohmann::json (*analysis)(const ExperimentResult&) = nullptr;
+  std::string (*analysis_text)(const ExperimentResult&) = nullptr;
 };
 
 const std::vector<ExperimentEntry>& ExperimentRegistry();

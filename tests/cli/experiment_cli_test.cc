@@ -113,6 +113,8 @@ TEST(ExperimentCli, SetOverridesTrialParametersButNotTheConditions) {
   ExpectRefused(
       "elastic-terrain --set reflex.rule=pid", dir,
       "reflex.rule must be one of: auto, dead-band, manoonpong2013, dasgupta2015, got pid");
+  ExpectRefused("elastic-terrain --set reflex.rule=dead-band", dir,
+                "reflex rule 'dead-band' cannot be set in elastic-terrain");
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 

@@ -9,6 +9,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/version.h"
 
@@ -148,17 +149,34 @@ TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
 TEST(Experiments, RegistryAndConditionSummaries) {
   EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain");
   EXPECT_THROW(FindExperiment("jumping"), UserError);
-  // a tiny elastic-terrain plan: 2 models x 3 elasticities x 1 trial, with the control models
+  // a tiny elastic-terrain plan: 7 arms (2 models x 3 rules, and none) x (rough, flat) x 3
+  // elasticities x 1 trial, with the control models
   ExperimentParams p;
   p.trials = 1;
   const ModelProvider none = [](const std::string&) {
     return std::shared_ptr<const forward_model::LegModels>();
   };
   const auto plan = FindExperiment("elastic-terrain").plan(p, none);
-  ASSERT_EQ(plan.size(), 6u);
+  ASSERT_EQ(plan.size(), 42u);
   EXPECT_EQ(plan[0].params.gait, "tetrapod");
   EXPECT_EQ(plan[0].params.course_params[1], "elasticity=1");
-  EXPECT_EQ(plan[5].labels.at("forward_model"), "adaptive-neuron");
+  EXPECT_EQ(plan[0].params.reflex.rule, "dead-band");
+  EXPECT_EQ(plan[0].labels.at("course"), "rough");
+  EXPECT_EQ(plan[3].labels.at("course"), "flat");
+  EXPECT_EQ(plan[3].params.duration, 60.0);
+  EXPECT_FALSE(plan[3].params.stop_at_goal);
+  // the same rule with the same parameters for both models, and the same seed for every arm
+  const auto& an = plan[18];
+  EXPECT_EQ(an.labels.at("forward_model"), "adaptive-neuron");
+  EXPECT_EQ(an.labels.at("reflex_rule"), "dead-band");
+  EXPECT_EQ(an.params.seed, plan[0].params.seed);
+  control::ReflexParams sarn_reflex = plan[0].params.reflex, an_reflex = an.params.reflex;
+  EXPECT_EQ(io::ToJson(Flatten(an_reflex)), io::ToJson(Flatten(sarn_reflex)));
+  EXPECT_EQ(plan[36].labels.at("forward_model"), "none");
+  EXPECT_EQ(plan[36].labels.at("reflex_rule"), "none");
+  // the rule is a factor: an override is refused
+  p.sets = {"reflex.rule_sarn=manoonpong2013"};
+  EXPECT_THROW(FindExperiment("elastic-terrain").plan(p, none), UserError);
 }
 
 TEST(Experiments, TheTrialsCsvGivesEveryFailureAReason) {

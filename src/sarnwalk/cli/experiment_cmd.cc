@@ -133,7 +133,9 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
       app.add_subcommand("experiment", "run one of the paper's experiments as a sweep of trials: " +
                                            experiment::ExperimentNames());
   sub->add_option("name", args->name, "experiment: " + experiment::ExperimentNames())->required();
-  sub->add_option("--trials", args->params.trials, "trials per condition (seeds 1..N)")
+  sub->add_option("--trials", args->params.trials,
+                  "trials per condition (seeds 1..N; 0 = the experiment's default: behaviours "
+                  "10, elastic-terrain 20)")
       ->transform(DecimalInteger(INT_MIN, INT_MAX))  // the range: ExperimentParams
       ->capture_default_str();
   sub->add_option("--jobs", args->params.jobs, "worker threads (0 = all cores)")

@@ -19,7 +19,8 @@ constexpr const char* kAdaptiveNeuron = "adaptive-neuron";
 struct Trial {
   int seed = 0;
   TrialResult r;
-  double tau = 0;  // s, the trial's duration
+  double tau = 0;     // s, the trial's duration
+  double goal_m = 0;  // m, the goal line's distance from the course's centre
 };
 
 // course, forward_model, reflex_rule, elasticity
@@ -35,6 +36,7 @@ std::map<Key, std::vector<Trial>> Group(const ExperimentResult& result) {
     Trial t{.seed = s.value("seed", 0), .r = ResultFromJson(s)};
     t.tau = s.contains("trial_params") ? s["trial_params"].value("duration", t.r.sim_time_s)
                                        : t.r.sim_time_s;
+    t.goal_m = s.value("goal_x_m", kNaN);
     out[{l.value("course", ""), l.value("forward_model", ""), l.value("reflex_rule", ""),
          l.value("elasticity", "")}]
         .push_back(t);
@@ -53,7 +55,8 @@ double FlatSpeed(const std::vector<Trial>& flat) {
   return flat.empty() ? kNaN : sum;
 }
 
-nlohmann::json RoughCell(const std::vector<Trial>& trials, double flat_speed) {
+// `hard_speed`: the arm's speed on hard flat ground (elasticity 1).
+nlohmann::json RoughCell(const std::vector<Trial>& trials, double flat_speed, double hard_speed) {
   int falls = 0, timeouts = 0, errors = 0;
   std::vector<double> times;
   std::vector<Outcome> outcomes;
@@ -63,7 +66,7 @@ nlohmann::json RoughCell(const std::vector<Trial>& trials, double flat_speed) {
     tau = std::max(tau, t.tau);
     if (t.r.success) {
       times.push_back(t.r.traverse_time_s);
-      relative += t.r.traverse_time_s * flat_speed / t.r.distance_m;
+      relative += t.r.traverse_time_s * hard_speed / t.goal_m;
     } else if (t.r.status != "ok") {
       ++errors;
     } else if (t.r.fell) {
@@ -169,11 +172,14 @@ nlohmann::json ElasticAnalysisJson(const ExperimentResult& result) {
     flat[0] = "flat";
     const auto it = groups.find(flat);
     const double speed = it == groups.end() ? kNaN : FlatSpeed(it->second);
+    flat[3] = "1";
+    const auto hard = groups.find(flat);
+    const double hard_speed = hard == groups.end() ? kNaN : FlatSpeed(hard->second);
     if (key[0] == "flat") {
       conditions.push_back({{"flat_speed_m_s", Number(speed)}});
       continue;
     }
-    nlohmann::json j = RoughCell(groups.at(key), speed);
+    nlohmann::json j = RoughCell(groups.at(key), speed, hard_speed);
     j["registry_pairing"] = key[1] != forward_model::kNoForwardModel && OwnRule(key[1]) == key[2];
     conditions.push_back(j);
   }

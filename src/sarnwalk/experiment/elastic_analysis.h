@@ -8,7 +8,8 @@
 // Plus the control condition: no forward model and no rule (reflex_rule "none").
 //
 // Each arm walks the rough course (seeds 1..N, up to 300 s or --duration, ending at the goal) and
-// the flat course (seeds 1..min(N, kElasticFlatSeeds), kElasticFlatDuration s, no goal) at every
+// the flat course (seeds 1..min(N, kElasticFlatSeeds), kElasticFlatDuration s or a shorter
+// --duration, no goal) at every
 // elasticity. Seed s gives the same terrain and start pose to every arm (the course and the start
 // are drawn from the seed alone), so arms are paired by seed.
 //
@@ -19,8 +20,12 @@
 //                     failures censored at their end time), tau_s
 //   survival          [[t, S(t)], ...] the Kaplan-Meier steps, from [0, 1]
 //   flat_speed_m_s    mean distance / time of the arm's flat trials at the same elasticity
-//   relative_time     mean over successes of T_rough / (distance / flat_speed): the rough time
-//                     relative to the time the arm needs on flat ground for the same distance
+//   relative_time     mean over successes of T_rough / (D / v_hard): the rough time relative to
+//                     the time the arm needs for the same distance on hard flat ground, with D
+//                     the goal's distance from the patch centre (goal_x_m, the shortest way out;
+//                     the robot's own path is longer) and v_hard the arm's flat speed at
+//                     elasticity 1 (on elastic flat ground some arms barely move, which would make
+//                     the ratio meaningless)
 //   registry_pairing  true for the model's own rule
 // Per flat condition: flat_speed_m_s.
 // Comparisons (conditions.json "comparisons"), per elasticity: sarn vs adaptive-neuron under each

@@ -92,8 +92,8 @@ SweepTrial ElasticTrial(const ElasticArm& arm, const std::string& course,
   std::vector<std::string> course_params = WithCourseParams(condition, e);
   t.params = AdaptiveTrial(course, arm.forward_model, seed, 300, e);
   RequireAutoRule(t.params);
-  if (flat) {  // a fixed walk, whatever --duration says: the arm's speed
-    t.params.duration = kElasticFlatDuration;
+  if (flat) {  // a fixed walk for the arm's speed (a shorter --duration shortens it too)
+    t.params.duration = std::min(kElasticFlatDuration, t.params.duration);
     t.params.stop_at_goal = false;
   }
   if (arm.forward_model != forward_model::kNoForwardModel) t.params.reflex.rule = arm.reflex_rule;
@@ -224,7 +224,8 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
        {"course", "forward_model", "reflex_rule", "elasticity"},
        &PlanElastic,
        &ElasticAnalysisJson,
-       &ElasticAnalysisText},
+       &ElasticAnalysisText,
+       20},
   };
   return kExperiments;
 }
@@ -240,6 +241,7 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
                                const SweepOutput& output) {
   ExperimentParams p = params;
   Validate(p);
+  if (p.trials == 0) p.trials = experiment.default_trials;
   // bad input fails before any model is loaded or trained and before any trial runs
   const ModelProvider no_models = [](const std::string&) {
     return std::shared_ptr<const forward_model::LegModels>();

@@ -30,7 +30,7 @@ def elastic(folder, conds):
     boxes.png: success times per arm and elasticity (failures: the count below each box)."""
     rough = [c for c in conds if c["course"] == "rough"]
     es = sorted({c["elasticity"] for c in rough})
-    fig, axes = plt.subplots(1, len(es), figsize=(5 * len(es), 4), sharey=True)
+    fig, axes = plt.subplots(1, len(es), figsize=(5 * len(es), 4.6), sharey=True)
     for ax, e in zip(axes, es):
         for c in (c for c in rough if c["elasticity"] == e):
             t = [p[0] for p in c["survival"]] + [c["tau_s"]]
@@ -41,9 +41,10 @@ def elastic(folder, conds):
         ax.set_title(f"elasticity {e:g}")
         ax.set_xlabel("time (s)")
     axes[0].set_ylabel("fraction not yet across (Kaplan-Meier)")
-    axes[-1].legend(fontsize=7, loc="lower left")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=4)
     fig.suptitle(PAPER, fontsize=9)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     fig.savefig(f"{folder}/plot.png", dpi=100)
     trials = [r for r in csv.DictReader(open(f"{folder}/trials.csv")) if r["course"] == "rough"]
     arms = [arm_name(c) for c in rough if c["elasticity"] == es[0]]

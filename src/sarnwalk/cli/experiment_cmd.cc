@@ -30,6 +30,7 @@ struct ExperimentArgs {
   std::string robot = "models/amos2.xml";
   std::vector<std::string> model_files;  // --model: trained forward models, one file per kind
   bool plot = true;
+  const CLI::Option* trials = nullptr;  // --trials; when not given: the experiment's default
 };
 
 std::string ConditionsText(const experiment::ExperimentResult& r) {
@@ -66,6 +67,7 @@ void Plot(const std::filesystem::path& dir) {
 
 void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   const auto& entry = experiment::FindExperiment(args.name);
+  if (args.trials->count() == 0) args.params.trials = entry.default_trials;
   Validate(args.params);
   const std::filesystem::path dir =
       args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
@@ -133,11 +135,11 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
       app.add_subcommand("experiment", "run one of the paper's experiments as a sweep of trials: " +
                                            experiment::ExperimentNames());
   sub->add_option("name", args->name, "experiment: " + experiment::ExperimentNames())->required();
-  sub->add_option("--trials", args->params.trials,
-                  "trials per condition (seeds 1..N; 0 = the experiment's default: behaviours "
-                  "10, elastic-terrain 20)")
-      ->transform(DecimalInteger(INT_MIN, INT_MAX))  // the range: ExperimentParams
-      ->capture_default_str();
+  args->trials =
+      sub->add_option(
+             "--trials", args->params.trials,
+             "trials per condition (seeds 1..N; default: behaviours 10, elastic-terrain 20)")
+          ->transform(DecimalInteger(INT_MIN, INT_MAX));  // the range: ExperimentParams
   sub->add_option("--jobs", args->params.jobs, "worker threads (0 = all cores)")
       ->transform(DecimalInteger(INT_MIN, INT_MAX))
       ->capture_default_str();

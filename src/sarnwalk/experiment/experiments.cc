@@ -241,7 +241,6 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
                                const SweepOutput& output) {
   ExperimentParams p = params;
   Validate(p);
-  if (p.trials == 0) p.trials = experiment.default_trials;
   // bad input fails before any model is loaded or trained and before any trial runs
   const ModelProvider no_models = [](const std::string&) {
     return std::shared_ptr<const forward_model::LegModels>();

@@ -28,7 +28,7 @@
 namespace sarnwalk::experiment {
 
 struct ExperimentParams {
-  int trials = 0;         // seeds 1..trials per condition; 0 = the experiment's default
+  int trials = 10;        // seeds 1..trials per condition (the CLI's default: default_trials)
   int jobs = 0;           // worker threads, 0 = all cores
   double duration = 0.0;  // s per trial; 0 = the experiment's default
   // trial-parameter overrides for every trial (not fields of the list below): a TOML file and
@@ -43,10 +43,7 @@ struct ExperimentParams {
 
   template <class V>
   void Visit(V& v) {
-    v("trials", trials,
-      {.lo = 0,
-       .hi = 10000,
-       .doc = "trials per condition (seeds 1..N; 0 = the experiment's default)"});
+    v("trials", trials, {.lo = 1, .hi = 10000, .doc = "trials per condition (seeds 1..N)"});
     v("jobs", jobs, {.lo = 0, .hi = 1024, .doc = "worker threads (0 = all cores)"});
     v("duration", duration,
       {.unit = "s",
@@ -99,7 +96,7 @@ struct ExperimentEntry {
   // and their table for the command's text output
   nlohmann::json (*analysis)(const ExperimentResult&) = nullptr;
   std::string (*analysis_text)(const ExperimentResult&) = nullptr;
-  int default_trials = 10;  // ExperimentParams::trials = 0
+  int default_trials = 10;  // the command's --trials when none is given
 };
 
 const std::vector<ExperimentEntry>& ExperimentRegistry();

@@ -314,32 +314,33 @@ def fig8(out, report):
 
 
 def fig9(out, report):
-    counts = json.load(open(os.path.join(out, "fig9/counts.json")))
-    trials = read_rows(os.path.join(out, "fig9/trials.csv"))
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
-    models = ["sarn", "adaptive-neuron"]
-    elasticities = ["1", "5", "10"]
-    for ax, fm in zip(axes, models):
-        for i, e in enumerate(elasticities):
-            c = next(c for c in counts if c["forward_model"] == fm and c["elasticity"] == e)
-            mean, sd = c["mean_time_s"], c["sd_time_s"]
-            if mean is not None:
-                ax.bar(i, mean, yerr=sd or 0, capsize=4, color=COLORS[fm], alpha=0.8)
-            times = [float(r["traverse_time_s"]) for r in trials
-                     if r["forward_model"] == fm and r["elasticity"] == e
-                     and r["success"] == "1"]
-            ax.plot(np.full(len(times), i) + np.linspace(-0.15, 0.15, len(times) or 1)[:len(times)],
-                    times, "k.", markersize=4)
-            ax.text(i, 0, "%d/%d ok\n%d falls, %d time-outs" % (
-                c["successes"], c["trials"], c["falls"], c["timeouts"]),
-                ha="center", va="bottom", fontsize=7, color="white")
-        ax.set_xticks(range(3))
-        ax.set_xticklabels(["hard (1)", "moderate (5)", "high (10)"])
-        ax.set_xlabel("elasticity")
-        ax.set_ylabel("success time (s): mean +- SD, dots: trials")
-        ax.set_title("(%s) %s forward model" % ("a" if fm == "sarn" else "b", fm))
-    fig.suptitle("Fig. 9: success time on uneven terrain (paper: SARN about 25 % faster)",
-                 fontsize=10)
+    comparisons = json.load(open(os.path.join(out, "fig9/comparisons.json")))
+    rules = ["own", "dead-band", "manoonpong2013", "dasgupta2015"]
+    names = {"own": "own rules\n(paper's setting)", "dead-band": "dead-band",
+             "manoonpong2013": "manoonpong2013", "dasgupta2015": "dasgupta2015"}
+    fig, ax = plt.subplots(figsize=(9, 4))
+    colors = {1.0: "#1f77b4", 5.0: "#ff7f0e", 10.0: "#2ca02c"}
+    for i, rule in enumerate(rules):
+        for j, e in enumerate([1.0, 5.0, 10.0]):
+            c = next((c for c in comparisons if c["reflex_rule"] == rule and c["elasticity"] == e),
+                     None)
+            if c is None or c["ratio_of_means"] is None:
+                continue
+            x = i + (j - 1) * 0.22
+            lo = c["ratio_of_means"] - (c["ratio_ci_lo"] if c["ratio_ci_lo"] is not None else
+                                        c["ratio_of_means"])
+            hi = (c["ratio_ci_hi"] if c["ratio_ci_hi"] is not None else
+                  c["ratio_of_means"]) - c["ratio_of_means"]
+            ax.errorbar(x, c["ratio_of_means"], yerr=[[lo], [hi]], marker="o", capsize=3,
+                        color=colors[e], label="elasticity %g" % e if i == 0 else None)
+    ax.axhline(1.0, color="k", lw=1)
+    ax.axhline(0.75, color="#d62728", ls="--", lw=1, label="the paper: about 0.75")
+    ax.set_xticks(range(len(rules)))
+    ax.set_xticklabels([names[r] for r in rules])
+    ax.set_ylabel("mean success time, SARN / adaptive neuron\n(95 % paired bootstrap CI)")
+    ax.set_title("Fig. 9: SARN against the adaptive neuron on uneven terrain (%d seeds per arm)"
+                 % comparisons[0]["pairs"], fontsize=10)
+    ax.legend(fontsize=8)
     fig.tight_layout()
     return [save(fig, out, "fig9/fig9.png")]
 

@@ -7,8 +7,12 @@
 //                    (seeds 1..N), with the SARN forward models and with none (the control
 //                    condition: the same CPG network, no forward-model reflexes).
 //   elastic-terrain  uneven terrain with 0.08 m blocks at elasticity 1, 5 and 10, tetrapod gait,
-//                    N trials each with the SARN and the adaptive-neuron forward models
-//                    (paper Fig. 9); success time = time to cross the uneven region.
+//                    N trials each (paper Fig. 9; success time = time to cross the uneven
+//                    region), factorial: forward model (sarn, adaptive-neuron) x reflex rule
+//                    (dead-band, manoonpong2013, dasgupta2015), plus the control condition (no
+//                    forward model, no rule); a rule has the same gains with either model. The
+//                    same arms walk the flat course too (elastic_analysis.h: its seeds and
+//                    duration), for each arm's own speed. Statistics: elastic_analysis.h.
 //   gap-width        one gap (width2 = 0) 0.10-0.30 m wide in steps of 0.02 m, N trials per
 //                    width without forward models and with each kind of the registry; the
 //                    summary gives each kind's widest width crossed in at least 80 % of the
@@ -29,7 +33,7 @@
 namespace sarnwalk::experiment {
 
 struct ExperimentParams {
-  int trials = 10;        // seeds 1..trials per condition
+  int trials = 10;        // seeds 1..trials per condition (the CLI's default: default_trials)
   int jobs = 0;           // worker threads, 0 = all cores
   double duration = 0.0;  // s per trial; 0 = the experiment's default
   // trial-parameter overrides for every trial (not fields of the list below): a TOML file and
@@ -94,8 +98,13 @@ struct ExperimentEntry {
   std::string_view doc;
   std::vector<std::string_view> group_by;  // labels that define a condition
   std::vector<SweepTrial> (*plan)(const ExperimentParams&, const ModelProvider&);
-  // what the experiment concludes from its conditions (conditions.json "summary"); none if null
-  nlohmann::json (*summarize)(const std::vector<ConditionSummary>&) = nullptr;
+  // optional: the experiment's own statistics for conditions.json, a JSON object: its key
+  // "conditions" (if present) holds fields added to each condition, in the order of
+  // ExperimentResult::conditions; every other key (e.g. "comparisons", "summary") is added at the
+  // top level. analysis_text: their table for the command's text output.
+  nlohmann::json (*analysis)(const ExperimentResult&) = nullptr;
+  std::string (*analysis_text)(const ExperimentResult&) = nullptr;
+  int default_trials = 10;  // the command's --trials when none is given
 };
 
 const std::vector<ExperimentEntry>& ExperimentRegistry();

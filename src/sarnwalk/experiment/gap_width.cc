@@ -60,4 +60,8 @@ nlohmann::json GapWidthSummary(const std::vector<ConditionSummary>& conditions) 
           {"forward_models", models}};
 }
 
+nlohmann::json GapWidthAnalysis(const ExperimentResult& result) {
+  return {{"summary", GapWidthSummary(result.conditions)}};
+}
+
 }  // namespace sarnwalk::experiment

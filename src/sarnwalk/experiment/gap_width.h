@@ -28,5 +28,8 @@ inline constexpr double kLegSpan = 0.34;           // m, front to hind feet, sta
 // "widest_width_m" (null if none), "every_narrower", "share_of_trunk", "share_of_leg_span"}]}
 // from conditions labelled forward_model and width (m), kinds in their first order.
 nlohmann::json GapWidthSummary(const std::vector<ConditionSummary>& conditions);
+// the experiment's analysis for conditions.json (ExperimentEntry::analysis): {"summary": the
+// above}.
+nlohmann::json GapWidthAnalysis(const ExperimentResult& result);
 
 }  // namespace sarnwalk::experiment

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sarnwalk/experiment/elastic_analysis.h"
 #include "sarnwalk/experiment/experiments.h"
 #include "sarnwalk/experiment/gap_width.h"
 #include "sarnwalk/io/files.h"
@@ -139,42 +140,81 @@ int Trials(const FigureContext& c) { return c.quick() ? 2 : 10; }
 
 }  // namespace
 
+namespace {
+
+// the Fig. 9 panel of the comparisons under `rules` ("own": each model with its own rule, the
+// paper's setting; else the same rule for both): SARN significantly faster (the bootstrap
+// interval of the time ratio below 1) on every surface under every rule, reproduced; on some
+// surface under some rule, partly; nowhere, not reproduced.
+Panel ComparisonPanel(const nlohmann::json& comparisons, const std::vector<std::string>& rules,
+                      Panel p) {
+  PanelTable t{"SARN / adaptive neuron, mean success time (successes only), paired seeds",
+               {"reflex rule", "elasticity", "pairs", "ratio [95 % bootstrap CI]", "Wilcoxon p",
+                "SARN faster / slower (seeds)"},
+               {}};
+  int significant = 0, cells = 0;
+  std::string text;
+  for (const auto& c : comparisons) {
+    const std::string rule = c["reflex_rule"];
+    if (std::find(rules.begin(), rules.end(), rule) == rules.end()) continue;
+    const auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+    const double ratio = num(c["ratio_of_means"]), hi = num(c["ratio_ci_hi"]);
+    ++cells;
+    significant += hi < 1.0 ? 1 : 0;
+    t.rows.push_back(
+        {rule, c["elasticity"], c["pairs"],
+         Format("%.2f [%.2f, %.2f]", ratio, num(c["ratio_ci_lo"]), hi),
+         Num(Round(num(c["wilcoxon_p"]), 4)),
+         Format("%d / %d", c["sarn_faster"].get<int>(), c["adaptive_neuron_faster"].get<int>())});
+    text += Format("%s%s e = %g: %.2f [%.2f, %.2f]", text.empty() ? "" : "; ", rule.c_str(),
+                   c["elasticity"].get<double>(), ratio, num(c["ratio_ci_lo"]), hi);
+  }
+  p.measured = "time ratio SARN / adaptive neuron [95 % CI]: " + text;
+  p.numbers["significant_cells"] = significant;
+  p.numbers["cells"] = cells;
+  p.verdict = FromChecks(significant, cells);
+  p.reason = Format(
+                 "criterion per surface and rule: the bootstrap interval of the ratio lies "
+                 "below 1 (SARN faster; the paper: about 0.75); holds in %d of %d. Failures "
+                 "(falls, time-outs) are counted apart in the table below",
+                 significant, cells) +
+             p.reason;
+  p.tables = {t};
+  return p;
+}
+
+}  // namespace
+
 std::vector<Panel> ElasticFigure(FigureContext& c) {
   const int trials = Trials(c);
-  const auto counts = Count(RunNamed(c, "fig9", "elastic-terrain", trials));
-  WriteCounts(c, "fig9", counts);
-  Panel p;
-  p.id = "fig9-time";
-  p.title = "success time on uneven terrain of elasticity 1, 5 and 10";
-  p.paper =
+  const auto result = RunNamed(c, "fig9", "elastic-terrain", trials);
+  std::vector<Counts> rough;
+  for (const auto& k : Count(result)) {
+    if (k.labels.at("course") == "rough") rough.push_back(k);
+  }
+  WriteCounts(c, "fig9", rough);
+  const nlohmann::json comparisons = experiment::ElasticAnalysisJson(result)["comparisons"];
+  io::WriteFileAtomic(c.Dir("fig9") / "comparisons.json", comparisons.dump(1) + "\n");
+  Panel own;
+  own.id = "fig9-own-rules";
+  own.title = "each forward model with its own controller's reflex rule (the paper's setting)";
+  own.paper =
       "over 10 trials per surface, the reservoir forward model crosses the uneven terrain "
       "about 25 % faster on average than the adaptive-neuron forward model";
-  nlohmann::json conditions = nlohmann::json::array(), ratios;
-  for (const auto& k : counts) conditions.push_back(CountsJson(k));
-  int faster = 0;
-  std::string text;
-  for (const char* e : {"1", "5", "10"}) {
-    const auto& s = Find(counts, "forward_model", "sarn", "elasticity", e);
-    const auto& a = Find(counts, "forward_model", "adaptive-neuron", "elasticity", e);
-    const double ratio = Mean(s.times) / Mean(a.times);
-    ratios[e] = Num(ratio);
-    faster += ratio <= 0.85 && s.successes >= a.successes ? 1 : 0;
-    text += Format("%se = %s: SARN %s s (%s) vs adaptive neuron %s s (%s), ratio %.2f",
-                   text.empty() ? "" : "; ", e, TimeText(s).c_str(), Rate(s).c_str(),
-                   TimeText(a).c_str(), Rate(a).c_str(), ratio);
-  }
-  p.numbers = {{"conditions", conditions}, {"time_ratio_sarn_to_an", ratios}, {"trials", trials}};
-  p.measured = text;
-  p.verdict = FromChecks(faster, 3);
-  p.reason = Format(
-      "criterion per surface: SARN's mean success time at most 0.85 of the adaptive "
-      "neuron's, with no fewer successes; holds on %d of 3. Each model drives its "
-      "own controller's reflex rule with fixed gains, so the times compare the "
-      "controllers, not the forward models alone (docs/deviations.md)",
-      faster);
-  p.images = {"fig9/fig9.png"};
-  p.tables = {CountsTable(counts, "per condition (" + std::to_string(trials) + " seeds each)")};
-  return {p};
+  own.numbers = {{"trials", trials}};
+  own.reason =
+      ". Here the arms differ in the forward model and in the reflex rule with its "
+      "fixed gains, so this compares controllers";
+  own.images = {"fig9/fig9.png"};
+  Panel same = own;
+  same.id = "fig9-same-rule";
+  same.title = "both forward models under the same reflex rule and gains";
+  same.reason = ". The fair comparison: only the forward model differs (docs/reflexes.md)";
+  own = ComparisonPanel(comparisons, {"own"}, own);
+  same = ComparisonPanel(comparisons, {"dead-band", "manoonpong2013", "dasgupta2015"}, same);
+  own.tables.push_back(
+      CountsTable(rough, "every arm on the rough course (" + std::to_string(trials) + " seeds)"));
+  return {own, same};
 }
 
 std::vector<Panel> BehavioursFigure(FigureContext& c) {

@@ -377,10 +377,11 @@ def behaviours(out, report):
 def gap_width(out, report):
     counts = json.load(open(os.path.join(out, "gap-width/counts.json")))
     fig, ax = plt.subplots(figsize=(8, 3.8))
-    for fm, label in (("sarn", "SARN forward models"), ("adaptive-neuron", "adaptive neuron"),
-                      ("none", "none (control condition)")):
+    for k, (fm, label) in enumerate((("sarn", "SARN forward models"),
+                                     ("adaptive-neuron", "adaptive neuron"),
+                                     ("none", "none (control condition)"))):
         rows = sorted((float(c["width"]), c) for c in counts if c["forward_model"] == fm)
-        w = np.array([r[0] for r in rows])
+        w = np.array([r[0] for r in rows]) + (k - 1) * 0.002  # apart, so equal rates show
         rate = np.array([r[1]["successes"] / r[1]["trials"] for r in rows])
         lo = rate - np.array([r[1]["success_ci95"][0] for r in rows])
         hi = np.array([r[1]["success_ci95"][1] for r in rows]) - rate

@@ -142,7 +142,8 @@ void TrialRecorder::OnTick(const sim::Simulation& sim) {
   if (!snap && !frame) return;
 
   if (!renderer_) {
-    renderer_ = std::make_unique<sim::Renderer>(sim.model(), params_.width, params_.height);
+    renderer_ =
+        std::make_unique<sim::Renderer>(sim.model(), params_.width, params_.height, params_.render);
     if (!params_.video.empty()) {
       video_ = std::make_unique<sim::VideoWriter>(
           params_.video, params_.width, params_.height,

@@ -29,6 +29,7 @@ struct RecordingParams {
   int video_every = 1;                 // render every n-th control tick into the video
   std::string label;                   // overlay text (course, gait)
   sim::CameraView view = sim::kThreeQuarterView;
+  sim::RenderOptions render;  // shadows (about 40 % of a frame's cost), rays, contacts
   // live plots, one panel per entry, side by side: a series column ("S_R0"; the names of
   // SeriesColumns, as in --out's columns.csv) or several on one panel joined by '+'
   // ("rf_R0+fc_R0"); at most kMaxPlotPanels panels of sim::kMaxPlotLines columns. Empty = none.

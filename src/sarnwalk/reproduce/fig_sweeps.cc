@@ -267,7 +267,8 @@ std::vector<Panel> BehavioursFigure(FigureContext& c) {
 }
 
 std::vector<Panel> GapWidthFigure(FigureContext& c) {
-  const int trials = Trials(c);
+  // 5 seeds per width (2 quick): 165 trials; `experiment gap-width` runs 10
+  const int trials = c.quick() ? 2 : 5;
   const auto result = RunNamed(c, "gap-width", "gap-width", trials);
   const auto counts = Count(result);
   WriteCounts(c, "gap-width", counts);

@@ -54,9 +54,10 @@ std::string RenderWalk(FigureContext& c, experiment::TrialParams params, const s
   rec.height = 360;
   rec.view = view;
   rec.label = params.course + " / sarn / seed 1";
-  if (!plot_signals.empty()) {
+  if (!plot_signals.empty()) {  // a video: every 4th tick (9 frames/s), no shadows, to be cheap
     rec.video = dir / (name + ".mp4");
-    rec.video_every = 3;
+    rec.video_every = 4;
+    rec.render.shadows = false;
     rec.plot_signals = plot_signals;
   }
   std::filesystem::create_directories(shots);

@@ -33,7 +33,7 @@ struct Frame {
 
 // renders `params` again from `view` with a snapshot at each frame's time (at least a tick
 // apart); with `plot_signals` (series columns, experiment/recording.h) also an MP4 of every
-// third tick with live plots of them. Writes <figure>/<name>_frame<k>.png,
+// fourth tick, without shadows, with live plots of them. Writes <figure>/<name>_frame<k>.png,
 // <figure>/<name>_frames.csv (file, time_s, label) and <figure>/<name>.mp4; returns the video's
 // path relative to the report
 // ("" without video).

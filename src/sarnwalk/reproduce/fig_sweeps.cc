@@ -22,29 +22,20 @@ struct Counts {
   std::vector<double> times;  // s, success times
 };
 
+// the experiment's own counts per condition (experiments.h Summarize: successes, falls,
+// time-outs, errors) with the success times of its records.
 std::vector<Counts> Count(const experiment::ExperimentResult& r) {
   std::vector<Counts> out;
   for (const auto& c : r.conditions) {
-    Counts k;
+    Counts k{{}, c.trials, c.successes, c.falls, c.timeouts, c.errors, {}};
     for (const auto& [name, value] : c.labels) k.labels[name] = value;
     for (const auto& rec : r.records) {
-      bool match = true;
-      for (const auto& [name, value] : k.labels) {
-        match = match && rec.summary["labels"].value(name, "") == value;
-      }
-      if (!match) continue;
       const auto& s = rec.summary;
-      ++k.trials;
-      if (s.value("status", "") != "ok") {
-        ++k.errors;
-      } else if (s.value("success", false)) {
-        ++k.successes;
-        k.times.push_back(s["traverse_time_s"].get<double>());
-      } else if (s.value("fell", false)) {
-        ++k.falls;
-      } else {
-        ++k.timeouts;
+      bool match = s.value("success", false);
+      for (const auto& [name, value] : k.labels) {
+        match = match && s["labels"].value(name, "") == value;
       }
+      if (match) k.times.push_back(s["traverse_time_s"].get<double>());
     }
     out.push_back(std::move(k));
   }

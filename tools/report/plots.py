@@ -394,7 +394,12 @@ def gap_width(out, report):
     ax.set_title("The widest gap: %d seeds per width" % counts[0]["trials"])
     ax.legend(fontsize=7)
     fig.tight_layout()
-    return [save(fig, out, "gap-width/gap-width.png")]
+    made = [save(fig, out, "gap-width/gap-width.png")]
+    # the control condition's walks (GapControlWalks): one strip of frames each
+    for name in sorted(os.listdir(os.path.join(out, "gap-width"))):
+        if name.startswith("control_") and name.endswith("_frames.csv"):
+            made.append(frames(out, "gap-width", name[:-len("_frames.csv")]))
+    return made
 
 
 PLOTS = {"fig3": fig3, "fig4": fig4, "fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8,

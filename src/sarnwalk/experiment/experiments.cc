@@ -132,9 +132,9 @@ std::vector<SweepTrial> PlanGapWidth(const ExperimentParams& e, const ModelProvi
   for (const auto& kind : forward_model::ForwardModelRegistry()) kinds.emplace_back(kind.name);
   std::vector<SweepTrial> out;
   for (const std::string& fm : kinds) {
-    for (int i = 0; i <= 10; ++i) {
+    for (int i = 0; i <= kGapWidthSteps; ++i) {
       char width[16];
-      std::snprintf(width, sizeof width, "%.2f", 0.10 + 0.02 * i);
+      std::snprintf(width, sizeof width, "%.2f", kGapWidthFirst + kGapWidthStep * i);
       for (int seed = 1; seed <= e.trials; ++seed) {
         SweepTrial t;
         t.id = "gap_" + fm + "_w" + width + "_" + std::to_string(seed);

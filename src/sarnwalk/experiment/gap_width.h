@@ -20,9 +20,13 @@
 namespace sarnwalk::experiment {
 
 inline constexpr double kGapWidthDuration = 90.0;  // s per trial, default
-inline constexpr double kGapCrossedShare = 0.8;    // share of successes that counts as crossed
-inline constexpr double kTrunkLength = 0.43;       // m
-inline constexpr double kLegSpan = 0.34;           // m, front to hind feet, standing
+// the widths: kGapWidthFirst + k kGapWidthStep, k = 0 .. kGapWidthSteps (0.10 .. 0.30 m)
+inline constexpr double kGapWidthFirst = 0.10;  // m
+inline constexpr double kGapWidthStep = 0.02;   // m
+inline constexpr int kGapWidthSteps = 10;
+inline constexpr double kGapCrossedShare = 0.8;  // share of successes that counts as crossed
+inline constexpr double kTrunkLength = 0.43;     // m
+inline constexpr double kLegSpan = 0.34;         // m, front to hind feet, standing
 
 // {"criterion", "trunk_length_m", "leg_span_m", "forward_models": [{"forward_model",
 // "widest_width_m" (null if none), "every_narrower", "share_of_trunk", "share_of_leg_span"}]}

@@ -295,7 +295,9 @@ std::vector<Panel> GapWidthFigure(FigureContext& c) {
              "narrowest (0.10 m)";
   p.images = {"gap-width/gap-width.png"};
   p.tables = {CountsTable(counts, "every width, " + std::to_string(trials) + " seeds each")};
-  return {p};
+  // the control condition walked at 15 cm and at the first width it no longer crosses
+  const double wide = std::round((none + experiment::kGapWidthStep) * 100.0) / 100.0;
+  return {p, GapControlWalks(c, std::max(wide, 0.17))};
 }
 
 }  // namespace sarnwalk::reproduce

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "sarnwalk/common/amos2.h"
+#include "sarnwalk/experiment/gap_width.h"
 #include "sarnwalk/reproduce/figures.h"
 #include "sarnwalk/reproduce/stats.h"
 #include "sarnwalk/reproduce/walks.h"
@@ -275,7 +276,103 @@ Panel Climb(FigureContext& c, const std::string& course, const std::string& pape
   return panel;
 }
 
+// one control-condition walk over a single gap of `width` m (seed 1, 90 s, stopping at the goal):
+// its frames (<name>_frames.csv) as the front, middle and hind feet pass the gap's middle and
+// once across, and the fewest feet on the ground and the largest pitch while any foot is over it.
+struct ControlGap {
+  FigureWalk walk;
+  int min_feet = kNumLegs;
+  double max_pitch_deg = 0;
+};
+
+ControlGap ControlGapWalk(FigureContext& c, double width, const std::string& name) {
+  experiment::TrialParams p = WalkParams(c, "gap", 90.0);
+  p.forward_model = "none";
+  p.models = nullptr;
+  p.course_params = {"width=" + Format("%.2f", width), "width2=0"};
+  ControlGap g;
+  g.walk = RunWalk(c, p, "gap-width", name, true);
+  const double edge = Param(g.walk, "approach"), half = 0.5 * experiment::kLegSpan;
+  const auto x = SeriesColumn(g.walk.result, "x"), pitch = SeriesColumn(g.walk.result, "pitch");
+  std::vector<std::vector<double>> feet;
+  for (const auto leg : kLegNames) {
+    feet.push_back(SeriesColumn(g.walk.result, "contact_" + std::string(leg)));
+  }
+  const double dt = p.sim.control_period;
+  // body x at which the front, middle and hind feet are over the gap's middle, then across
+  const double mid = edge + 0.5 * width;
+  const std::vector<std::pair<double, std::string>> marks = {
+      {mid - half, "1: front feet over the gap"},
+      {mid, "2: middle feet over the gap"},
+      {mid + half, "3: hind feet over the gap"},
+      {edge + width + half + 0.1, "4: across"}};
+  std::vector<Frame> frames;
+  std::size_t next = 0;
+  for (std::size_t t = 0; t < x.size(); ++t) {
+    if (x[t] > edge - half && x[t] < edge + width + half) {
+      int on = 0;
+      for (const auto& f : feet) on += f[t] > 0.5;
+      g.min_feet = std::min(g.min_feet, on);
+      g.max_pitch_deg = std::max(g.max_pitch_deg, std::fabs(pitch[t]) * 180.0 / M_PI);
+    }
+    if (next < marks.size() && x[t] >= marks[next].first) {
+      frames.push_back({t * dt, marks[next++].second});
+    }
+  }
+  if (next < marks.size()) {  // did not get there: the last tick, with what ended the walk
+    frames.push_back({(x.size() - 1) * dt, Format("%zu: end (%s)", frames.size() + 1,
+                                                  g.walk.result.fell ? "fell" : "stopped")});
+  }
+  // from the right side and above: the gap is a dark band across the path under the feet
+  constexpr sim::CameraView kGapView{0.9, 90.0, -30.0, 0.0};
+  RenderWalk(c, p, "gap-width", name, frames, {}, kGapView);
+  return g;
+}
+
 }  // namespace
+
+Panel GapControlWalks(FigureContext& c, double wide) {
+  const ControlGap narrow = ControlGapWalk(c, 0.15, "control_0.15");
+  const ControlGap broad = ControlGapWalk(c, wide, Format("control_%.2f", wide));
+  Panel p;
+  p.id = "gap-width-control";
+  p.title = "why the control condition crosses the paper's gap";
+  p.paper =
+      "without the forward models the robot cannot cross the 15 cm gap: the front legs step "
+      "into it, and the reservoir-driven backbone control is what gets it across";
+  const auto describe = [](const ControlGap& g, double width) {
+    return Format(
+        "%.2f m: %s, at least %d feet on the ground and pitch at most %.1f deg while a "
+        "foot is over the gap",
+        width, g.walk.result.success ? "crossed" : ("failed: " + g.walk.result.reason).c_str(),
+        g.min_feet, g.max_pitch_deg);
+  };
+  p.measured = "no forward model, seed 1, caterpillar gait: " + describe(narrow, 0.15) + "; " +
+               describe(broad, wide) +
+               Format(
+                   ". The trunk is %.2f m long and the front and hind feet stand %.2f m apart, "
+                   "%.2f m from pair to pair: over a gap narrower than that only one pair of "
+                   "feet is above it at a time, the other two stand on its sides",
+                   experiment::kTrunkLength, experiment::kLegSpan, 0.5 * experiment::kLegSpan);
+  p.numbers = {{"narrow",
+                {{"width_m", 0.15},
+                 {"success", narrow.walk.result.success},
+                 {"min_feet_on_ground", narrow.min_feet},
+                 {"max_pitch_deg", narrow.max_pitch_deg}}},
+               {"wide",
+                {{"width_m", wide},
+                 {"success", broad.walk.result.success},
+                 {"min_feet_on_ground", broad.min_feet},
+                 {"max_pitch_deg", broad.max_pitch_deg}}}};
+  const bool fails = !narrow.walk.result.success;
+  p.verdict = fails ? Verdict::kReproduced : Verdict::kNotReproduced;
+  p.reason = "criteria: the control condition fails the 15 cm gap (" + Holds(fails) +
+             "). The frames show the robot's own geometry at work: the failing width is the "
+             "one where a pair of feet steps into the gap with no support ahead";
+  p.images = {"gap-width/control_0.15_frames.png",
+              Format("gap-width/control_%.2f_frames.png", wide)};
+  return p;
+}
 
 std::vector<Panel> RoughFigure(FigureContext& c) { return Rough(c); }
 std::vector<Panel> GapFigure(FigureContext& c) { return Gap(c); }

@@ -31,6 +31,10 @@ std::vector<Panel> ClimbFigure(FigureContext& context);       // fig8
 std::vector<Panel> ElasticFigure(FigureContext& context);     // fig9
 std::vector<Panel> GapWidthFigure(FigureContext& context);    // gap-width
 std::vector<Panel> BehavioursFigure(FigureContext& context);  // behaviours
+// the control condition (no forward models) on a single deep gap of the paper's 0.15 m and of
+// `wide` m, seed 1: side-view frames as each pair of legs passes the gap, and how many feet stay on
+// the ground while it does (part of gap-width).
+Panel GapControlWalks(FigureContext& context, double wide);
 
 // the verdict of `held` criteria out of `of`: all reproduced, some partly, none not reproduced.
 Verdict FromChecks(int held, int of);

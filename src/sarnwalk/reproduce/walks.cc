@@ -25,7 +25,7 @@ FigureWalk RunWalk(FigureContext& c, const experiment::TrialParams& params,
   experiment::TrialParams p = params;
   p.record_series = write;
   experiment::ResolvedTrial trial = experiment::ResolveTrial(p);
-  trial.UseModels(p.models);
+  if (trial.needs_models()) trial.UseModels(p.models);
   FigureWalk w;
   w.result = experiment::RunTrial(trial, c.robot_xml());
   const std::string summary = experiment::SummaryJson(trial, w.result);
@@ -53,7 +53,8 @@ std::string RenderWalk(FigureContext& c, experiment::TrialParams params, const s
   rec.width = 640;
   rec.height = 360;
   rec.view = view;
-  rec.label = params.course + " / sarn / seed 1";
+  rec.label =
+      params.course + " / " + params.forward_model + " / seed " + std::to_string(params.seed);
   if (!plot_signals.empty()) {  // a video: every 4th tick (9 frames/s), no shadows, to be cheap
     rec.video = dir / (name + ".mp4");
     rec.video_every = 4;
@@ -64,7 +65,7 @@ std::string RenderWalk(FigureContext& c, experiment::TrialParams params, const s
   params.record_series = false;
   params.duration = std::min(params.duration, rec.snapshot_times.back() + 0.5);
   experiment::ResolvedTrial trial = experiment::ResolveTrial(params);
-  trial.UseModels(params.models);
+  if (trial.needs_models()) trial.UseModels(params.models);
   experiment::TrialRecorder recorder(rec, trial);
   experiment::TrialHooks hooks;
   recorder.Attach(hooks);

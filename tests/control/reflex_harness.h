@@ -28,7 +28,7 @@ struct Harness {
 
   void Tick(const Legs& rf, const Legs& fc, const Legs& ctr, std::array<double, 2> range = {0, 0}) {
     if (!reflexes_) {
-      reflexes_.emplace(ReflexSetup{mode, reflex.climb_legs, gap, climb},
+      reflexes_.emplace(ReflexSetup{mode, reflex.climb_legs, gap, climb, reflex.listen_only},
                         MakeReflexRule(rule, reflex, mi));
     }
     reflexes_->Step({rf, fc, ctr, range}, out);

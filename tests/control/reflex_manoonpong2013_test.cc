@@ -54,6 +54,22 @@ TEST(Manoonpong2013Rule, SearchesWithTheOriginalMapping) {
   EXPECT_EQ(out.fti_offset_deg[kL0], 12.0);
 }
 
+// an_search_threshold (own addition): a = max(S - theta, 0); CTr = a 115/230, FTi = a 110/230.
+TEST(Manoonpong2013Rule, SearchesOnlyAboveItsThreshold) {
+  Manoonpong2013Params p;
+  p.an_search_threshold = 2.0;
+  const Manoonpong2013Rule rule{p, {30.0, 40.0}};
+  LegReflexState s;
+  neural::LegAdaptation out;
+  s.search = 1.5;  // below: nothing
+  rule.Search(kR0, s, out);
+  EXPECT_EQ(out.ctr_offset_deg[kR0], 0.0);
+  s.search = 2.8832;  // 0.8832 above
+  rule.Search(kR0, s, out);
+  EXPECT_NEAR(out.ctr_offset_deg[kR0], 0.4416, kEps);
+  EXPECT_NEAR(out.fti_offset_deg[kR0], 0.8832 * 11.0 / 23.0, kEps);
+}
+
 // the original elevator: while E > 0.7 the leg's commands are 1 / 0.8, its offsets 0.
 TEST(Manoonpong2013Rule, TheOriginalElevatorActsAboveItsThresholdInEitherPhase) {
   const Manoonpong2013Rule rule{Manoonpong2013Params{}, {30.0, 40.0}};

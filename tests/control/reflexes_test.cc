@@ -66,6 +66,23 @@ TEST(Reflexes, ElevationLiftsTheLegAfterAnEarlyContactInSwing) {
   EXPECT_EQ(h.out.fti_offset_deg[kL0], 60.0);   // elevate_fti
 }
 
+// listen_only: the same accumulators as a rule that acts, but no offset and no elevator.
+TEST(Reflexes, ListenOnlyAccumulatesButActsOnNothing) {
+  Harness acting, listening;
+  listening.reflex.listen_only = true;
+  Legs rf = All(0.9), fc = All(0.9);
+  fc[kR0] = 0.0;
+  for (int t = 0; t < 10; ++t) {
+    acting.Tick(rf, fc, All(-1.0));
+    listening.Tick(rf, fc, All(-1.0));
+  }
+  EXPECT_NEAR(acting.out.ctr_offset_deg[kR0], 2.0, kEps);  // S = 4, 2 above theta_s
+  EXPECT_EQ(listening.leg(kR0).search, acting.leg(kR0).search);
+  EXPECT_EQ(listening.out.ctr_offset_deg[kR0], 0.0);
+  EXPECT_EQ(listening.out.fti_offset_deg[kR0], 0.0);
+  EXPECT_EQ(listening.out.backbone, neural::kBackboneNormal);
+}
+
 TEST(Reflexes, NoActivityWhenThePredictionIsRight) {
   Harness h;
   for (int t = 0; t < 500; ++t) {

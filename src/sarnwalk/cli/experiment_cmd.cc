@@ -13,6 +13,7 @@
 
 #include "sarnwalk/cli/commands.h"
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/experiment/calibration.h"
 #include "sarnwalk/experiment/experiments.h"
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/forward_model/model_file.h"
@@ -46,6 +47,7 @@ std::string ConditionsText(const experiment::ExperimentResult& r) {
   }
   const auto& entry = experiment::FindExperiment(r.name);
   if (entry.analysis_text != nullptr) out += entry.analysis_text(r);
+  out += experiment::CalibrationText(r.calibration);
   return out;
 }
 
@@ -145,6 +147,11 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
       ->capture_default_str();
   sub->add_option("--duration", args->params.duration,
                   "simulated time per trial, s (0 = the experiment's default)")
+      ->capture_default_str();
+  sub->add_option("--calibrate", args->params.calibrate,
+                  "calibration protocol: each arm's reflex thresholds at this quantile of its "
+                  "own flat-ground error peaks, e.g. 0.95 (docs/reflexes.md; 0 = the rules' "
+                  "fixed thresholds)")
       ->capture_default_str();
   sub->add_option("--out", args->out, "output folder (default: runs/experiment-NAME)");
   sub->add_option("--format", args->format, "output format")

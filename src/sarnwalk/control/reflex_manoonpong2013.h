@@ -13,7 +13,9 @@
 //   S and E are reset at the start of every swing (reflex_leg.h).
 //
 // The original controller's mapping and elevator, written once here and shared with dasgupta2015:
-//   offsets (stance) for drive a (here a = S):  CTr = h min(g_ctr a, max_ctr),
+//   offsets (stance) for drive a (here a = max(S - an_search_threshold, 0); the threshold is an
+//     own addition, 0 by default, which gives the original a = S; the calibration protocol sets
+//     it, experiment/calibration.h):  CTr = h min(g_ctr a, max_ctr),
 //     FTi = h min(g_fti a, max_fti),  g_ctr = an_ctr_gain = 115/230 deg, g_fti = an_fti_gain =
 //     110/230 deg, h = an_hind_factor = 230/270 (the original's max_c_offset + 40 on the hind
 //     legs); max_ctr, max_fti are the dead-band rule's caps (the original had only the joint
@@ -24,6 +26,7 @@
 //     (neural::LegAdaptation::elevator) and its offsets are 0; no elevation memory.
 // With the filter's lag E passes 0.7 after nearly every lift-off (the foot signal still says
 // "contact" once the model says "swing"), so this elevator acts in most swings on flat ground.
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -43,6 +46,7 @@ struct Manoonpong2013Params {
   double an_fti_gain = 110.0 / 230.0;     // g_fti, deg FTi per unit of a
   double an_hind_factor = 230.0 / 270.0;  // h
   double an_elevate_threshold = 0.7;      // E above it starts the elevator
+  double an_search_threshold = 0.0;       // S above it drives the searching (own addition)
   double an_elevator_ctr_cmd = 1.0;       // normalized CTr command of the elevator
   double an_elevator_fti_cmd = 0.8;       // normalized FTi command of the elevator
 
@@ -69,6 +73,11 @@ struct Manoonpong2013Params {
       {.lo = 0.0,
        .hi = 1000.0,
        .doc = "manoonpong2013: accumulated |e| of early contact that lifts the leg"});
+    v("an_search_threshold", an_search_threshold,
+      {.lo = 0.0,
+       .hi = 1000.0,
+       .doc = "manoonpong2013: accumulated stance |e| that starts searching (own addition, 0 = "
+              "the original)"});
     v("an_elevator_ctr_cmd", an_elevator_ctr_cmd,
       {.lo = -1.0, .hi = 1.0, .doc = "manoonpong2013: CTr command of the elevator (1 = fully up)"});
     v("an_elevator_fti_cmd", an_elevator_fti_cmd,
@@ -125,7 +134,7 @@ class Manoonpong2013Rule {
   }
   // the original offsets with a = S.
   void Search(Leg leg, const LegReflexState& s, neural::LegAdaptation& out) const {
-    OriginalSearchOffsets(p_, limits_, leg, s.search, out);
+    OriginalSearchOffsets(p_, limits_, leg, std::max(s.search - p_.an_search_threshold, 0.0), out);
   }
   // the original elevator.
   void Elevate(Leg leg, LegReflexState& s, neural::LegAdaptation& out) const {

@@ -45,7 +45,7 @@ ReflexRuleUnit MakeReflexRule(ReflexRule rule, const ReflexParams& p, double mi)
 
 ReflexSetup MakeReflexSetup(const ReflexParams& reflex, const GapParams& gap,
                             const ClimbParams& climb) {
-  return {ParseBackboneMode(reflex.backbone), reflex.climb_legs, gap, climb};
+  return {ParseBackboneMode(reflex.backbone), reflex.climb_legs, gap, climb, reflex.listen_only};
 }
 
 namespace {
@@ -90,6 +90,10 @@ void StepReflexes(const ReflexSetup& setup, const ReflexInput& in, Rule& rule, R
   } else {
     for (int i = 0; i < kNumLegs; ++i) ActLeg(setup, static_cast<Leg>(i), rule, state.legs[i], out);
     if (setup.mode == BackboneMode::kClimb) bj = StepClimbing(setup.climb, in, state.climb);
+  }
+  if (setup.listen_only) {
+    out = neural::LegAdaptation{};
+    bj = 0;
   }
   state.backbone_offset = bj;
   out.backbone = neural::kBackboneNormal + bj;

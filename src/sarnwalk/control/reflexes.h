@@ -17,7 +17,8 @@
 //   2. backbone mode gap: gap crossing only (searching and elevation are off, as in the original
 //      gap controller);
 //      otherwise every leg: the rule's searching offsets (stance) [+ stance lift], the rule's
-//      elevation [+ swing reach], and in mode climb the climbing backbone ([...] climb only).
+//      elevation [+ swing reach], and in mode climb the climbing backbone ([...] climb only);
+//   3. listen_only: the adaptation of step 2 is dropped (no offsets, normal backbone).
 // The rule is chosen once (MakeReflexRule); Reflexes::Step dispatches on it once per tick, the
 // loops over the legs are compiled per rule.
 #include <array>
@@ -59,10 +60,13 @@ struct ReflexParams {
   // posture (the original controller's body lift, applied by the adaptive controller in both
   // conditions, with and without forward models, from the first tick): constant offsets on every
   // leg's CTr and FTi range, + = leg down / tibia extended, like the searching offsets.
-  double stance_ctr = 0.0;  // deg
-  double stance_fti = 0.0;  // deg
+  double stance_ctr = 0.0;              // deg
+  double stance_fti = 0.0;              // deg
   Manoonpong2013Params manoonpong2013;  // an_* (dasgupta2015 uses them too)
   Dasgupta2015Params dasgupta2015;      // rc_*
+  // the rule accumulates S and E as always but nothing acts on them: no offsets, no elevator, the
+  // backbone at its normal position (the calibration walks, experiment/calibration.h)
+  bool listen_only = false;
   // backbone mode: none, gap, climb; not a configuration key of its own: a trial sets it from its
   // `backbone` parameter (auto = the course's default, sim/course_registry.cc)
   std::string backbone = "none";
@@ -94,6 +98,8 @@ struct ReflexParams {
        .doc = "constant FTi offset of every leg (+ = extended)"});
     manoonpong2013.Visit(v);
     dasgupta2015.Visit(v);
+    v("listen_only", listen_only,
+      {.doc = "accumulate the errors but act on nothing (the calibration walks)"});
   }
 };
 
@@ -104,9 +110,9 @@ ReflexRule ParseReflexRule(std::string_view name);
 
 // the rule a controller uses (never kAuto): `rule`, or under `auto` the rule configured for the
 // kind of its forward models (`rule_adaptive_neuron` for "adaptive-neuron", `rule_sarn` for any
-// other; `auto` there: the kind's own rule in the forward-model registry). Without forward models (`model_kind` empty) the dead-band rule whatever `rule` says: the
-// prediction is then the contact itself, which only that rule turns into zero error. Throws
-// UserError for an unknown rule name.
+// other; `auto` there: the kind's own rule in the forward-model registry). Without forward models
+// (`model_kind` empty) the dead-band rule whatever `rule` says: the prediction is then the contact
+// itself, which only that rule turns into zero error. Throws UserError for an unknown rule name.
 ReflexRule ResolveReflexRule(const ReflexParams& p, std::string_view model_kind);
 
 // the rule units, one of which a controller runs.
@@ -122,6 +128,7 @@ struct ReflexSetup {
   ClimbLegParams climb_legs;
   GapParams gap;
   ClimbParams climb;
+  bool listen_only = false;  // ReflexParams::listen_only
 };
 
 // the setup of `reflex.backbone` (throws UserError for an unknown mode).

@@ -8,6 +8,7 @@
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/names.h"
+#include "sarnwalk/experiment/calibration.h"
 #include "sarnwalk/experiment/elastic_analysis.h"
 #include "sarnwalk/experiment/gap_width.h"
 #include "sarnwalk/experiment/provenance.h"
@@ -283,8 +284,10 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
     return std::shared_ptr<const forward_model::LegModels>();
   };
   for (const SweepTrial& t : experiment.plan(p, no_models)) ValidateTrial(t.params);
-  const std::vector<SweepTrial> plan = experiment.plan(p, models);
+  std::vector<SweepTrial> plan = experiment.plan(p, models);
   ExperimentResult result;
+  if (p.calibrate > 0)
+    result.calibration = CalibratePlan(plan, p.calibrate, p.sets, robot_xml, p.jobs);
   result.name = std::string(experiment.name);
   result.params = io::ToJson(Flatten(p));
   result.params["config_file"] = p.config_file.string();
@@ -356,6 +359,7 @@ std::string ConditionsJson(const ExperimentResult& result) {
                         {"provenance", Provenance()},
                         {"experiment_params", result.params},
                         {"conditions", conditions}};
+  if (!result.calibration.is_null()) out["calibration"] = result.calibration;
   const ExperimentEntry& entry = FindExperiment(result.name);
   if (entry.analysis != nullptr) {  // its per-condition fields and its own keys
     const nlohmann::json analysis = entry.analysis(result);

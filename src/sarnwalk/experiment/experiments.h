@@ -45,6 +45,9 @@ struct ExperimentParams {
   // parameters the experiment gives each condition; a name the experiment sets for a condition
   // (elasticity in elastic-terrain, width on the 0.24 m gap) is refused (WithCourseParams).
   std::vector<std::string> course_params;
+  // 0: every rule with its fixed thresholds; q in (0, 1): the calibration protocol
+  // (calibration.h), each arm's thresholds at the q-quantile of its own flat-ground error peaks
+  double calibrate = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -55,6 +58,12 @@ struct ExperimentParams {
        .lo = 0.0,
        .hi = 3600.0,
        .doc = "simulated time per trial (0 = the experiment's default)"});
+    v("calibrate", calibrate,
+      {.lo = 0.0,
+       .hi = 1.0,
+       .hi_open = true,
+       .doc = "reflex thresholds at this quantile of each arm's flat-ground error peaks (0 = the "
+              "rules' fixed thresholds)"});
   }
 };
 
@@ -87,6 +96,7 @@ struct ExperimentResult {
   nlohmann::json params;
   std::vector<SweepRecord> records;
   std::vector<ConditionSummary> conditions;
+  nlohmann::json calibration;  // CalibratePlan's arms (calibration.h); null without --calibrate
 };
 
 // provides the forward models of a kind ("sarn", "adaptive-neuron").
@@ -119,7 +129,8 @@ struct SweepOutput {
   std::function<void(int, int)> progress;
 };
 
-// plans, runs and summarizes an experiment.
+// plans, calibrates (params.calibrate > 0: CalibratePlan before any trial runs), runs and
+// summarizes an experiment.
 ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
                                const ModelProvider& models, const std::string& robot_xml,
                                const SweepOutput& output);
@@ -130,7 +141,8 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
 // reached in T s" for one that ran to its end (commas, quotes and line breaks in it become ';').
 std::string TrialsCsv(const ExperimentResult& result);
 // {"experiment": name, "conditions": [{labels..., "trials", "successes", "falls", "timeouts",
-// "errors", ...}], "summary": the experiment's summary, if it has one}; the time fields
+// "errors", ...}], "summary": the experiment's summary, if it has one, "calibration": the
+// calibrated thresholds, if calibrated}; the time fields
 // are named for what each experiment measures (mean_traverse_time_s for behaviours;
 // mean_success_time_s and sd_success_time_s for elastic-terrain).
 std::string ConditionsJson(const ExperimentResult& result);

@@ -17,10 +17,13 @@ namespace sarnwalk::cli {
 //     written
 //   3 the simulation became unstable (run), or some trial of an experiment ended with status
 //     "unstable" or "error" (each is listed on standard error; the tables are still written)
+//   4 experiment --aggregate: some trial has no record made with the same parameters (each is
+//     listed on standard error), no table written
 inline constexpr int kExitDone = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitUnstable = 3;
+inline constexpr int kExitIncomplete = 4;
 
 // what a subcommand's callback reports back to main(): the process exit code.
 struct Context {

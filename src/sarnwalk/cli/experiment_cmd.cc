@@ -1,8 +1,10 @@
 // `sarnwalk experiment NAME`: one of the paper's experiments as a sweep of trials (parallel,
 // seeded, recorded per trial); prints the conditions and writes trials.csv, conditions.json, the
-// per-trial records and a plot.
+// per-trial records and a plot. With --shard (or in a Slurm job array) it runs one shard and
+// writes its records only; --aggregate writes the tables from the records (docs/cluster.md).
 #include <unistd.h>
 
+#include <chrono>
 #include <climits>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "sarnwalk/cli/commands.h"
 #include "sarnwalk/common/error.h"
@@ -30,6 +33,8 @@ struct ExperimentArgs {
   std::string robot = "models/amos2.xml";
   std::vector<std::string> model_files;  // --model: trained forward models, one file per kind
   bool plot = true;
+  std::string shard;       // --shard K/N ("" = the Slurm job array's task, if any)
+  bool aggregate = false;  // --aggregate: the tables from the records alone
   const CLI::Option* trials = nullptr;  // --trials; when not given: the experiment's default
 };
 
@@ -65,45 +70,94 @@ void Plot(const std::filesystem::path& dir) {
   }
 }
 
-void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
-  const auto& entry = experiment::FindExperiment(args.name);
-  if (args.trials->count() == 0) args.params.trials = entry.default_trials;
-  Validate(args.params);
-  const std::filesystem::path dir =
-      args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
-                       : std::filesystem::path(args.out);
-  io::RequireCreatableDirectory(dir / "records");  // before any model is trained or trial run
-  const std::string robot_xml = experiment::ReadRobotModel(args.robot);
-  std::map<std::string, std::shared_ptr<const forward_model::LegModels>> cache;
+// the forward models of a kind: the --model files, else the cached default ones, trained first if
+// `may_train` (a shard or an aggregation never trains: every task of an array would train its own).
+experiment::ModelProvider Models(const ExperimentArgs& args, const std::string& robot_xml,
+                                 bool may_train) {
+  auto cache =
+      std::make_shared<std::map<std::string, std::shared_ptr<const forward_model::LegModels>>>();
   for (const auto& file : args.model_files) {  // the given models replace the cached defaults
     auto given = std::make_shared<const forward_model::LegModels>(
         forward_model::DeserializeLegModels(io::ReadFile(file), file));
     const std::string kind((*given)[0]->name());
-    if (cache.count(kind)) throw UserError("--model: two files of " + kind + " forward models");
-    cache[kind] = given;
+    if (cache->count(kind)) throw UserError("--model: two files of " + kind + " forward models");
+    (*cache)[kind] = given;
     std::cerr << "using " << kind << " forward models " << file << "\n";
   }
-  const experiment::ModelProvider models = [&](const std::string& kind) {
-    auto& m = cache[kind];
+  return [cache, &robot_xml, may_train](const std::string& kind) {
+    auto& m = (*cache)[kind];
     if (!m) {
+      const auto file = experiment::DefaultModelPath(kind, robot_xml);
+      if (!may_train && !std::filesystem::exists(file)) {
+        throw UserError("no " + kind + " forward models: a shard or --aggregate trains none; " +
+                        "train them once (sarnwalk train --forward-model " + kind +
+                        " --out DIR) and pass --model DIR/forward_models.json (not cached at " +
+                        file.string() + ")");
+      }
       m = experiment::LoadOrTrainModels(kind, "", robot_xml,
                                         [](const std::string& s) { std::cerr << s << "\n"; });
     }
     return m;
   };
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  std::function<void(int, int)> progress;
-  if (tty) {
-    progress = [](int done, int total) {
+}
+
+// "N s" under a minute, else "N min".
+std::string Elapsed(double seconds) {
+  const long s = static_cast<long>(seconds);
+  return s < 60 ? std::to_string(s) + " s" : std::to_string(s / 60) + " min";
+}
+
+// the progress of a sweep on standard error: on a terminal one line redrawn in place; otherwise
+// (a log file) plain lines "<what>: D/T trials (P%), E elapsed", one whenever a further 5 % of the
+// trials are done or 10 s have passed since the last line, and one at the end.
+std::function<void(int, int)> Progress(const std::string& what) {
+  if (::isatty(STDERR_FILENO) != 0) {
+    return [](int done, int total) {
       std::fprintf(stderr, "\r  %d / %d trials", done, total);
       if (done == total) std::fprintf(stderr, "\n");
       std::fflush(stderr);
     };
   }
-  std::cerr << "running " << args.name << " on " << experiment::EffectiveJobs(args.params.jobs)
-            << " threads; records in " << (dir / "records").string() << "\n";
-  const auto result =
-      experiment::RunExperiment(entry, args.params, models, robot_xml, {dir / "records", progress});
+  using Clock = std::chrono::steady_clock;
+  struct State {
+    Clock::time_point start = Clock::now(), last = start;
+    int step = 0;  // the last 5 % step printed
+  };
+  auto state = std::make_shared<State>();
+  return [state, what](int done, int total) {
+    const auto now = Clock::now();
+    const int step = done * 20 / std::max(1, total);
+    if (done < total && step == state->step && now - state->last < std::chrono::seconds(10)) return;
+    state->step = step;
+    state->last = now;
+    const double elapsed = std::chrono::duration<double>(now - state->start).count();
+    std::fprintf(stderr, "%s: %d/%d trials (%d%%), %s elapsed\n", what.c_str(), done, total,
+                 done * 100 / std::max(1, total), Elapsed(elapsed).c_str());
+    std::fflush(stderr);
+  };
+}
+
+// lists the trials that did not run to their end; exit 3 if there are any.
+void ReportFailures(const std::vector<experiment::SweepRecord>& records, Context& ctx) {
+  std::string failed;
+  int n_failed = 0;
+  for (const auto& rec : records) {
+    const experiment::TrialResult r = experiment::ResultFromJson(rec.summary);
+    if (r.status == "ok") continue;
+    ++n_failed;
+    failed += "  " + rec.id + ": " + r.status + ": " + r.reason + "\n";
+  }
+  if (n_failed > 0) {
+    std::cerr << "sarnwalk: " << n_failed << " of " << records.size()
+              << " trials did not run to their end:\n"
+              << failed;
+  }
+  ctx.exit_code = n_failed > 0 ? kExitUnstable : kExitDone;
+}
+
+// writes the tables (and the plot) of a whole experiment and prints its conditions.
+void WriteTables(const experiment::ExperimentResult& result, const std::filesystem::path& dir,
+                 const ExperimentArgs& args, Context& ctx) {
   const std::string json = experiment::ConditionsJson(result);
   io::WriteFileAtomic(dir / "trials.csv", experiment::TrialsCsv(result));
   io::WriteFileAtomic(dir / "conditions.json", json);
@@ -111,20 +165,76 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
             << (dir / "conditions.json").string() << "\n";
   if (args.plot) Plot(dir);
   std::cout << (args.format == "json" ? json : ConditionsText(result));
-  std::string failed;
-  int n_failed = 0;
-  for (const auto& rec : result.records) {
-    const experiment::TrialResult r = experiment::ResultFromJson(rec.summary);
-    if (r.status == "ok") continue;
-    ++n_failed;
-    failed += "  " + rec.id + ": " + r.status + ": " + r.reason + "\n";
+  ReportFailures(result.records, ctx);
+}
+
+// `--aggregate`: the tables from the records folder alone; exit 4 and nothing written if a trial
+// has no record made with these parameters.
+void Aggregate(const experiment::ExperimentEntry& entry, const ExperimentArgs& args,
+               const std::filesystem::path& dir, Context& ctx) {
+  if (!std::filesystem::is_directory(dir / "records")) {
+    throw UserError("--aggregate: no records folder '" + (dir / "records").string() + "'");
   }
-  if (n_failed > 0) {
-    std::cerr << "sarnwalk: " << n_failed << " of " << result.records.size()
-              << " trials did not run to their end:\n"
-              << failed;
+  const std::string robot_xml = experiment::ReadRobotModel(args.robot);
+  const auto a = experiment::AggregateExperiment(entry, args.params, Models(args, robot_xml, false),
+                                                 robot_xml, dir / "records");
+  if (a.missing.empty() && a.foreign.empty()) return WriteTables(a.result, dir, args, ctx);
+  const auto list = [](const std::vector<std::string>& ids) {
+    std::string s;
+    for (const auto& id : ids) s += "  " + id + "\n";
+    return s;
+  };
+  if (!a.missing.empty()) {
+    std::cerr << "sarnwalk: " << a.missing.size() << " trials have no record in "
+              << (dir / "records").string() << ":\n"
+              << list(a.missing);
   }
-  ctx.exit_code = n_failed > 0 ? kExitUnstable : kExitDone;
+  if (!a.foreign.empty()) {
+    std::cerr << "sarnwalk: " << a.foreign.size()
+              << " records were made with other parameters (another --trials, --duration, --set, "
+                 "--param, models or sarnwalk commit) or are damaged; refused:\n"
+              << list(a.foreign);
+  }
+  std::cerr << "sarnwalk: no tables written: run the missing trials (their shards again, or the "
+               "experiment without --shard), then --aggregate\n";
+  ctx.exit_code = kExitIncomplete;
+}
+
+// the shard this process runs: --shard, else the Slurm job array's task (none outside one).
+std::optional<experiment::Shard> ShardOf(const ExperimentArgs& args) {
+  if (args.aggregate) {
+    if (!args.shard.empty()) throw UserError("--shard and --aggregate exclude each other");
+    return std::nullopt;
+  }
+  if (!args.shard.empty()) return experiment::ParseShard(args.shard);
+  return experiment::ShardFromEnvironment();
+}
+
+void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
+  const auto& entry = experiment::FindExperiment(args.name);
+  if (args.trials->count() == 0) args.params.trials = entry.default_trials;
+  Validate(args.params);
+  const std::optional<experiment::Shard> shard = ShardOf(args);
+  const std::filesystem::path dir =
+      args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
+                       : std::filesystem::path(args.out);
+  if (args.aggregate) return Aggregate(entry, args, dir, ctx);
+  io::RequireCreatableDirectory(dir / "records");  // before any model is trained or trial run
+  const std::string robot_xml = experiment::ReadRobotModel(args.robot);
+  const auto models = Models(args, robot_xml, !shard);
+  const std::string what = "experiment " + args.name +
+                           (shard ? " shard " + experiment::ShardText(*shard) : std::string());
+  std::cerr << "running " << what << " on " << experiment::EffectiveJobs(args.params.jobs)
+            << " threads; records in " << (dir / "records").string() << "\n";
+  const auto result = experiment::RunExperiment(entry, args.params, models, robot_xml,
+                                                {dir / "records", Progress(what), shard});
+  if (!shard) return WriteTables(result, dir, args, ctx);
+  int reused = 0;
+  for (const auto& rec : result.records) reused += rec.reused ? 1 : 0;
+  std::cerr << what << ": " << result.records.size() << " trials done (" << reused
+            << " reused) in " << (dir / "records").string()
+            << "; the tables: --aggregate once every shard has ended\n";
+  ReportFailures(result.records, ctx);
 }
 
 }  // namespace
@@ -170,6 +280,18 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--param", args->params.course_params,
                   "course parameter of every trial: name=value (repeatable, as `run --param`; "
                   "not one the experiment varies, e.g. friction=2)")
+      ->allow_extra_args(false)
+      ->take_all();
+  sub->add_option("--shard", args->shard,
+                  "run only shard K of N (K 0-based): the trials i (plan order) with i mod N = K; "
+                  "writes records only (default in a Slurm job array: its task; docs/cluster.md)");
+  sub->add_flag("--aggregate", args->aggregate,
+                "write the tables from the records folder alone, running no trial (after the "
+                "shards); lists the trials without a record and exits 4 if any");
+  sub->add_option("--course", args->params.course, "experiment sweep: the course");
+  sub->add_option("--grid", args->params.grid,
+                  "experiment sweep: KEY=v1,v2,... (repeatable; a trial key as in --set, or "
+                  "course.NAME for a course parameter as in --param); the cross product is swept")
       ->allow_extra_args(false)
       ->take_all();
   sub->callback([args, &ctx] { RunExperimentCmd(*args, ctx); });

@@ -10,6 +10,7 @@
 #include "sarnwalk/common/names.h"
 #include "sarnwalk/experiment/elastic_analysis.h"
 #include "sarnwalk/experiment/gap_width.h"
+#include "sarnwalk/experiment/grid.h"
 #include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/io/config.h"
@@ -155,9 +156,9 @@ double Json(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
 }
 
-// the conditions of `plan` (its trials grouped by experiment.group_by, in the order they first
+// the conditions of `plan` (its trials grouped by the labels `group_by`, in the order they first
 // appear) with the outcomes of their records: trials, successes, errors and the success times.
-std::vector<ConditionSummary> Summarize(const ExperimentEntry& experiment,
+std::vector<ConditionSummary> Summarize(const std::vector<std::string>& group_by,
                                         const std::vector<SweepTrial>& plan,
                                         const std::vector<SweepRecord>& records) {
   std::vector<ConditionSummary> conditions;
@@ -165,11 +166,11 @@ std::vector<ConditionSummary> Summarize(const ExperimentEntry& experiment,
   std::vector<std::vector<double>> times;
   for (size_t i = 0; i < plan.size(); ++i) {
     std::vector<std::string> key;
-    for (auto label : experiment.group_by) key.push_back(plan[i].labels.at(std::string(label)));
+    for (const auto& label : group_by) key.push_back(plan[i].labels.at(label));
     auto [it, fresh] = index.try_emplace(key, conditions.size());
     if (fresh) {
       ConditionSummary c;
-      for (size_t k = 0; k < key.size(); ++k) c.labels.emplace_back(experiment.group_by[k], key[k]);
+      for (size_t k = 0; k < key.size(); ++k) c.labels.emplace_back(group_by[k], key[k]);
       conditions.push_back(c);
       times.emplace_back();
     }
@@ -263,6 +264,14 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
        {"forward_model", "width"},
        &PlanGapWidth,
        &GapWidthAnalysis},
+      {"sweep",
+       "a parameter sweep on one course (--course): the cross product of --grid KEY=v1,v2,...",
+       {},
+       &PlanGridSweep,
+       nullptr,
+       nullptr,
+       10,
+       &GridLabels},
   };
   return kExperiments;
 }
@@ -273,26 +282,74 @@ const ExperimentEntry& FindExperiment(std::string_view name) {
   return FindByName(ExperimentRegistry(), name, "experiment");
 }
 
-ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
-                               const ModelProvider& models, const std::string& robot_xml,
-                               const SweepOutput& output) {
+namespace {
+
+// the experiment's parameters, checked, and its plan: bad input fails before any model is loaded
+// or trained and before any trial runs.
+std::pair<ExperimentParams, std::vector<SweepTrial>> Plan(const ExperimentEntry& experiment,
+                                                          const ExperimentParams& params,
+                                                          const ModelProvider& models) {
   ExperimentParams p = params;
   Validate(p);
-  // bad input fails before any model is loaded or trained and before any trial runs
+  if (experiment.labels_of == nullptr && (!p.course.empty() || !p.grid.empty())) {
+    throw UserError("--course and --grid are options of `experiment sweep`, not of " +
+                    std::string(experiment.name));
+  }
   const ModelProvider no_models = [](const std::string&) {
     return std::shared_ptr<const forward_model::LegModels>();
   };
   for (const SweepTrial& t : experiment.plan(p, no_models)) ValidateTrial(t.params);
-  const std::vector<SweepTrial> plan = experiment.plan(p, models);
+  std::vector<SweepTrial> plan = experiment.plan(p, models);
+  return {std::move(p), std::move(plan)};
+}
+
+// the result of `plan` with `records` and, if `complete` (one record per trial, in plan order),
+// its conditions.
+ExperimentResult Summarized(const ExperimentEntry& experiment, const ExperimentParams& p,
+                            const std::vector<SweepTrial>& plan, std::vector<SweepRecord> records,
+                            bool complete) {
   ExperimentResult result;
   result.name = std::string(experiment.name);
-  result.params = io::ToJson(Flatten(p));
+  ExperimentParams fields = p;  // Flatten takes a mutable struct
+  result.params = io::ToJson(Flatten(fields));
   result.params["config_file"] = p.config_file.string();
   result.params["sets"] = p.sets;
   result.params["course_params"] = p.course_params;
-  result.records = RunSweep(plan, robot_xml, p.jobs, output.records, output.progress);
-  result.conditions = Summarize(experiment, plan, result.records);
+  if (experiment.labels_of != nullptr) {
+    result.params["course"] = p.course;
+    result.params["grid"] = p.grid;
+  }
+  result.records = std::move(records);
+  if (complete) {
+    std::vector<std::string> group_by(experiment.group_by.begin(), experiment.group_by.end());
+    if (experiment.labels_of != nullptr) group_by = experiment.labels_of(p);
+    result.conditions = Summarize(group_by, plan, result.records);
+  }
   return result;
+}
+
+}  // namespace
+
+ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
+                               const ModelProvider& models, const std::string& robot_xml,
+                               const SweepOutput& output) {
+  const auto [p, plan] = Plan(experiment, params, models);
+  auto records = RunSweep(plan, robot_xml, p.jobs, {output.records, output.shard}, output.progress);
+  return Summarized(experiment, p, plan, std::move(records), !output.shard);
+}
+
+AggregatedExperiment AggregateExperiment(const ExperimentEntry& experiment,
+                                         const ExperimentParams& params,
+                                         const ModelProvider& models, const std::string& robot_xml,
+                                         const std::filesystem::path& records) {
+  const auto [p, plan] = Plan(experiment, params, models);
+  CollectedSweep collected = CollectSweep(plan, robot_xml, records);
+  AggregatedExperiment out;
+  const bool complete = collected.complete();
+  out.result = Summarized(experiment, p, plan, std::move(collected.records), complete);
+  out.missing = std::move(collected.missing);
+  out.foreign = std::move(collected.foreign);
+  return out;
 }
 
 std::string TrialsCsv(const ExperimentResult& result) {

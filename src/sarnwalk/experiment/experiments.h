@@ -17,6 +17,9 @@
 //                    width without forward models and with each kind of the registry; the
 //                    summary gives each kind's widest width crossed in at least 80 % of the
 //                    trials (gap_width.h).
+//   sweep            a parameter sweep on one course (--course): the cross product of the values
+//                    of any trial keys and course parameters (--grid, grid.h), N trials per
+//                    point; the labels are the grid's keys.
 //
 // Each trial stops at its goal line (stop_at_goal). Conditions are summarized as trials,
 // successes, falls, time-outs, errors and the mean and standard deviation of the success time over
@@ -24,6 +27,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +49,10 @@ struct ExperimentParams {
   // parameters the experiment gives each condition; a name the experiment sets for a condition
   // (elasticity in elastic-terrain, width on the 0.24 m gap) is refused (WithCourseParams).
   std::vector<std::string> course_params;
+  // only for an experiment whose conditions come from its options (ExperimentEntry::labels_of:
+  // sweep): its course and its grid ("key=v1,v2,...", grid.h); the others refuse them.
+  std::string course;
+  std::vector<std::string> grid;
 
   template <class V>
   void Visit(V& v) {
@@ -105,6 +113,10 @@ struct ExperimentEntry {
   nlohmann::json (*analysis)(const ExperimentResult&) = nullptr;
   std::string (*analysis_text)(const ExperimentResult&) = nullptr;
   int default_trials = 10;  // the command's --trials when none is given
+  // for an experiment whose conditions come from its options (group_by empty): the labels that
+  // define a condition (sweep: the grid's keys). Only such an experiment takes
+  // ExperimentParams::course and ::grid.
+  std::vector<std::string> (*labels_of)(const ExperimentParams&) = nullptr;
 };
 
 const std::vector<ExperimentEntry>& ExperimentRegistry();
@@ -117,12 +129,29 @@ struct SweepOutput {
   std::filesystem::path records;  // the records folder; "" = no records (and no reuse)
   // (trials done, trials in all), called from worker threads (serialized); may be empty
   std::function<void(int, int)> progress;
+  // run only this shard's trials (shard.h): the result then has their records and no conditions
+  // (the tables need every shard: AggregateExperiment)
+  std::optional<Shard> shard;
 };
 
-// plans, runs and summarizes an experiment.
+// plans, runs and summarizes an experiment (with output.shard: plans it, runs that shard).
 ExperimentResult RunExperiment(const ExperimentEntry& experiment, const ExperimentParams& params,
                                const ModelProvider& models, const std::string& robot_xml,
                                const SweepOutput& output);
+
+// an experiment summarized from its records folder alone (e.g. after all shards of a job array
+// ended): planned as RunExperiment plans it, every trial's record read (CollectSweep: made for the
+// same parameters, any status), no trial run. Only when no record is missing or foreign does
+// `result` have its records and conditions.
+struct AggregatedExperiment {
+  ExperimentResult result;
+  std::vector<std::string> missing;  // ids of the trials without a record
+  std::vector<std::string> foreign;  // ids whose record was made with other parameters (or damaged)
+};
+AggregatedExperiment AggregateExperiment(const ExperimentEntry& experiment,
+                                         const ExperimentParams& params,
+                                         const ModelProvider& models, const std::string& robot_xml,
+                                         const std::filesystem::path& records);
 
 // CSV of all trials: id, the labels, seed, then the result's table fields (trial_result.h:
 // status, success, traverse_time_s, distance_m, fell, reason), read from each record's summary;

@@ -79,11 +79,13 @@ void RequireCreatableDirectory(const std::filesystem::path& dir) {
   }
 }
 
-DirectoryLock::DirectoryLock(const std::filesystem::path& dir) : dir_(dir) {
-  const std::filesystem::path lock = dir / ".lock";
+DirectoryLock::DirectoryLock(const std::filesystem::path& dir, const std::string& name, Mode mode)
+    : dir_(dir) {
+  const std::filesystem::path lock = dir / name;
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw UserError("cannot create the lock file '" + lock.string() + "'");
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+  const int how = mode == Mode::kExclusive ? LOCK_EX : LOCK_SH;
+  if (::flock(fd_, how | LOCK_NB) != 0) {
     ::close(fd_);
     fd_ = -1;
     throw UserError("'" + dir.string() + "' is in use by another sarnwalk (it holds '" +
@@ -95,16 +97,26 @@ DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);  // closing releases the lock
 }
 
-int DirectoryLock::RemoveStaleTemporaries() const {
+int DirectoryLock::RemoveStaleTemporaries(
+    const std::function<bool(const std::string&)>& owned) const {
   int removed = 0;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file(ec) && name.find(".tmp.") != std::string::npos) {
-      removed += std::filesystem::remove(entry.path(), ec) ? 1 : 0;
-    }
+    const size_t tmp = name.find(".tmp.");
+    if (!entry.is_regular_file(ec) || tmp == std::string::npos) continue;
+    if (owned && !owned(name.substr(0, tmp))) continue;
+    removed += std::filesystem::remove(entry.path(), ec) ? 1 : 0;
   }
   return removed;
+}
+
+bool LockIsHeld(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // releases the lock if it was had
+  return held;
 }
 
 std::string ReadFile(const std::filesystem::path& path) {

@@ -2,6 +2,7 @@
 // Output files: written whole or not at all (a temporary file renamed into place), so a failed run
 // never leaves a half-written result behind.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,23 +23,33 @@ void RequireWritableDirectory(const std::filesystem::path& dir);
 // reason if not. For refusing an output folder before any input is acted on.
 void RequireCreatableDirectory(const std::filesystem::path& dir);
 
-// an exclusive lock on the folder `dir` (flock on dir/.lock, created if needed), held until the
-// object is destroyed; throws UserError at once if another process (or another lock object)
-// holds it. While it is held, no other sarnwalk writes in `dir`, so temporary files there
-// ("*.tmp.<pid>", left by a killed run) are stale: RemoveStaleTemporaries deletes them.
+// a lock on the folder `dir` (flock on the file dir/`name`, created if needed), held until the
+// object is destroyed; throws UserError at once, naming the lock file, if another process (or
+// another lock object) holds it in a way that excludes this one: an exclusive lock excludes every
+// other lock on the file, a shared one only exclusive ones. While the default exclusive lock on
+// dir/.lock is held, no other sarnwalk writes in `dir`, so temporary files there ("*.tmp.<pid>",
+// left by a killed run) are stale: RemoveStaleTemporaries deletes them. (On a network file system
+// flock must reach the server: NFS does so; Lustre needs the mount option "flock".)
 class DirectoryLock {
  public:
-  explicit DirectoryLock(const std::filesystem::path& dir);
+  enum class Mode { kExclusive, kShared };
+  explicit DirectoryLock(const std::filesystem::path& dir, const std::string& name = ".lock",
+                         Mode mode = Mode::kExclusive);
   ~DirectoryLock();
   DirectoryLock(const DirectoryLock&) = delete;
   DirectoryLock& operator=(const DirectoryLock&) = delete;
-  // deletes the temporary files WriteFileAtomic leaves when killed; returns how many.
-  int RemoveStaleTemporaries() const;
+  // deletes the temporary files WriteFileAtomic leaves when killed, of every file (`owned` empty)
+  // or of the files whose names `owned` accepts (the name before ".tmp."); returns how many.
+  int RemoveStaleTemporaries(const std::function<bool(const std::string&)>& owned = {}) const;
 
  private:
   std::filesystem::path dir_;
   int fd_ = -1;
 };
+
+// whether some process holds a lock on the lock file `file` (an exclusive lock is tried without
+// waiting, and released at once if it was had); false if the file does not exist.
+bool LockIsHeld(const std::filesystem::path& file);
 
 // reads a whole file; throws UserError naming the path if it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);

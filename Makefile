@@ -5,7 +5,7 @@ JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 OUT   ?= runs
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test bench fuzz format clean
+.PHONY: all deps configure build run test test-cluster bench fuzz format clean
 
 all: build
 
@@ -27,6 +27,11 @@ run: build
 # Builds and runs the whole test suite; prints CTest's summary; non-zero on any failure.
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# The Slurm job array on a real one-node Slurm on this machine (tests/cluster/run_cluster_test.sh,
+# docs/cluster.md): installs slurm-wlm and munge if missing; about 40 s.
+test-cluster: build
+	bash tests/cluster/run_cluster_test.sh $(BUILD)
 
 bench: build
 	@for b in $(BUILD)/*_bench; do echo "== $$b"; $$b --benchmark_counters_tabular=true || exit 1; done

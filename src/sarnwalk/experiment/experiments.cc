@@ -312,6 +312,8 @@ ExperimentResult Summarized(const ExperimentEntry& experiment, const ExperimentP
   result.name = std::string(experiment.name);
   ExperimentParams fields = p;  // Flatten takes a mutable struct
   result.params = io::ToJson(Flatten(fields));
+  result.params.erase("jobs");  // how many threads ran it changes no result: the tables do not
+                                // depend on it (a single run and its shards agree byte for byte)
   result.params["config_file"] = p.config_file.string();
   result.params["sets"] = p.sets;
   result.params["course_params"] = p.course_params;

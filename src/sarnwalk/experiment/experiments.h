@@ -90,8 +90,9 @@ struct ConditionSummary {
 
 struct ExperimentResult {
   std::string name;
-  // the experiment's parameters as run: its fields, the trial overrides (config file, sets) and
-  // the course overrides, for conditions.json
+  // the experiment's parameters as run: its fields but jobs (which changes no result), the trial
+  // overrides (config file, sets) and the course overrides (sweep: also its course and grid), for
+  // conditions.json
   nlohmann::json params;
   std::vector<SweepRecord> records;
   std::vector<ConditionSummary> conditions;

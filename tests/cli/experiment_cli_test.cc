@@ -17,7 +17,7 @@ TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
   auto r = RunCli("experiment jumping");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(
-      r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain, gap-width"),
+      r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain, gap-width, sweep"),
       std::string::npos)
       << r.err;
   r = RunCli("experiment behaviours --trials 0");

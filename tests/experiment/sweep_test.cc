@@ -120,6 +120,12 @@ TEST(Sweep, OnlyARecordAsTheSweepWritesItIsReused) {
   EXPECT_FALSE(ReusableRecord(edited, params));  // the checksum no longer matches
   EXPECT_EQ((*reused)["traverse_time_s"], 12.5);
   EXPECT_FALSE(ReusableRecord(Checksummed(good), {{"course", "flat"}, {"seed", 2}}));  // another trial
+  // a trial that ended in an error is run again, but its record is its result (--aggregate)
+  std::string failed = good;
+  failed.replace(failed.find("\"ok\""), 4, "\"error\"");
+  EXPECT_FALSE(ReusableRecord(Checksummed(failed), params));
+  EXPECT_TRUE(MatchingRecord(Checksummed(failed), params));
+  EXPECT_FALSE(MatchingRecord(Checksummed(failed), {{"course", "flat"}, {"seed", 2}}));
   for (const char* bad : {
            R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true})",
            R"({"params": {"course": "flat", "seed": 1}, "status": 1, "success": true, "labels": {}})",
@@ -147,7 +153,7 @@ TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
 }
 
 TEST(Experiments, RegistryAndConditionSummaries) {
-  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain, gap-width");
+  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain, gap-width, sweep");
   EXPECT_THROW(FindExperiment("jumping"), UserError);
   // a tiny elastic-terrain plan: 7 arms (2 models x 3 rules, and none) x (rough, flat) x 3
   // elasticities x 1 trial, with the control models

@@ -1,4 +1,5 @@
-// `experiment --shard`, the Slurm job-array variables and `experiment --aggregate` (docs/cluster.md)
+// `experiment --shard`, the Slurm job-array variables and `experiment --aggregate`
+// (docs/cluster.md)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -23,8 +24,8 @@ std::filesystem::path TempDir(const std::string& name) {
 TEST(ClusterCli, ABadShardIsRefusedAndNothingIsWritten) {
   const auto dir = TempDir("bad");
   for (const char* bad : {"4/4", "1/0", "a/b", "2"}) {
-    const auto r = RunCli("experiment behaviours --trials 1 --shard " + std::string(bad) + " --out " +
-                          dir.string());
+    const auto r = RunCli("experiment behaviours --trials 1 --shard " + std::string(bad) +
+                          " --out " + dir.string());
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
   }
@@ -49,7 +50,8 @@ TEST(ClusterCli, ShardsWriteRecordsAndTheAggregationTheTablesOfASingleRun) {
   auto r = RunCli(Sweep() + "--shard 0/2 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "trials.csv"));  // a shard writes no table
-  EXPECT_TRUE(std::filesystem::exists(dir / "records" / "flat_forward_model=none_course.friction=1_1.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "records" /
+                                      "flat_forward_model=none_course.friction=1_1.json"));
   // progress in a log: plain lines, no carriage return
   EXPECT_NE(r.err.find("experiment sweep shard 0/2: 1/1 trials (100%), 0 s elapsed\n"),
             std::string::npos)

@@ -2,9 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "support/user_error.h"
-
 #include "sarnwalk/experiment/experiments.h"
+#include "support/user_error.h"
 
 namespace sarnwalk::experiment {
 namespace {

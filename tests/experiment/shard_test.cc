@@ -2,9 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "support/robot.h"
-#include "support/user_error.h"
-
 #include <filesystem>
 #include <map>
 #include <set>
@@ -13,6 +10,8 @@
 #include "sarnwalk/experiment/experiments.h"
 #include "sarnwalk/experiment/sweep.h"
 #include "sarnwalk/io/files.h"
+#include "support/robot.h"
+#include "support/user_error.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -54,7 +53,8 @@ TEST(Shard, AShardRunsItsTrialsWhateverTheNumberOfJobs) {
     std::set<std::string> all;
     for (int k = 0; k < 3; ++k) {
       std::vector<std::string> ids;
-      for (const auto& r : RunSweep(plan, testing::RobotXml(), jobs, SweepFolder("", Shard{k, 3}))) {
+      for (const auto& r :
+           RunSweep(plan, testing::RobotXml(), jobs, SweepFolder("", Shard{k, 3}))) {
         ids.push_back(r.id);
         all.insert(r.id);
       }
@@ -120,8 +120,12 @@ TEST(Shard, TheSlurmArrayTaskGivesTheShard) {
        {"SLURM_ARRAY_TASK_MIN", "1"},
        {"SLURM_ARRAY_TASK_MAX", "9"},
        {"SLURM_ARRAY_TASK_COUNT", "3"}},
-      {{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_MIN", "1"}, {"SLURM_ARRAY_TASK_COUNT", "2"}},
-      {{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_MIN", "0"}, {"SLURM_ARRAY_TASK_COUNT", "2"}}};
+      {{"SLURM_ARRAY_TASK_ID", "0"},
+       {"SLURM_ARRAY_TASK_MIN", "1"},
+       {"SLURM_ARRAY_TASK_COUNT", "2"}},
+      {{"SLURM_ARRAY_TASK_ID", "3"},
+       {"SLURM_ARRAY_TASK_MIN", "0"},
+       {"SLURM_ARRAY_TASK_COUNT", "2"}}};
   for (const auto& env : bad) {
     const std::string error = ErrorOf([&] { FromEnv(env); });
     EXPECT_NE(error.find("SLURM_ARRAY_TASK_ID"), std::string::npos) << error;

@@ -33,8 +33,8 @@ struct ExperimentArgs {
   std::string robot = "models/amos2.xml";
   std::vector<std::string> model_files;  // --model: trained forward models, one file per kind
   bool plot = true;
-  std::string shard;       // --shard K/N ("" = the Slurm job array's task, if any)
-  bool aggregate = false;  // --aggregate: the tables from the records alone
+  std::string shard;                    // --shard K/N ("" = the Slurm job array's task, if any)
+  bool aggregate = false;               // --aggregate: the tables from the records alone
   const CLI::Option* trials = nullptr;  // --trials; when not given: the experiment's default
 };
 
@@ -231,8 +231,8 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   if (!shard) return WriteTables(result, dir, args, ctx);
   int reused = 0;
   for (const auto& rec : result.records) reused += rec.reused ? 1 : 0;
-  std::cerr << what << ": " << result.records.size() << " trials done (" << reused
-            << " reused) in " << (dir / "records").string()
+  std::cerr << what << ": " << result.records.size() << " trials done (" << reused << " reused) in "
+            << (dir / "records").string()
             << "; the tables: --aggregate once every shard has ended\n";
   ReportFailures(result.records, ctx);
 }

@@ -125,7 +125,8 @@ std::vector<SweepTrial> PlanGridSweep(const ExperimentParams& e, const ModelProv
     TrialParams p = base;
     io::Configure(p, "", sets);
     const std::vector<std::string> all_course_params = WithCourseParams(course_params, e);
-    const bool needs_models = p.controller == "adaptive" && p.forward_model != forward_model::kNoForwardModel;
+    const bool needs_models =
+        p.controller == "adaptive" && p.forward_model != forward_model::kNoForwardModel;
     const auto point_models = needs_models ? models(p.forward_model) : nullptr;
     for (int seed = 1; seed <= e.trials; ++seed) {
       SweepTrial t;
@@ -143,7 +144,8 @@ std::vector<SweepTrial> PlanGridSweep(const ExperimentParams& e, const ModelProv
 
 std::vector<std::string> GridLabels(const ExperimentParams& e) {
   std::vector<std::string> labels;
-  for (const GridAxis& axis : ParseGrid(e.grid, e.sets, e.course_params)) labels.push_back(axis.key);
+  for (const GridAxis& axis : ParseGrid(e.grid, e.sets, e.course_params))
+    labels.push_back(axis.key);
   return labels;
 }
 

@@ -20,7 +20,8 @@ std::optional<long long> Decimal(std::string_view text, long long lo, long long 
   return v;
 }
 
-// the value of a Slurm variable as a decimal integer (nullopt if unset); UserError if it is not one.
+// the value of a Slurm variable as a decimal integer (nullopt if unset); UserError if it is not
+// one.
 std::optional<long long> SlurmNumber(const std::function<const char*(const char*)>& get,
                                      const char* name) {
   const char* value = get(name);
@@ -76,7 +77,8 @@ std::optional<Shard> ShardFromEnvironment(const std::function<const char*(const 
   if (!min || (!max && !count)) {
     throw refuse("SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT or _MAX are needed");
   }
-  if (step < 1 || *id < *min || (*id - *min) % step != 0) throw refuse("the task is not in a range");
+  if (step < 1 || *id < *min || (*id - *min) % step != 0)
+    throw refuse("the task is not in a range");
   const long long n = count ? *count : (*max - *min) / step + 1;
   if (max && (*max - *min) / step + 1 != n) {
     throw refuse("its tasks are not one range MIN..MAX (a list, or a resubmitted part)");
@@ -97,7 +99,7 @@ std::string ShardLockName(const Shard& shard) {
 }
 
 std::vector<std::unique_ptr<io::DirectoryLock>> LockRecords(const std::filesystem::path& records,
-                                                           const std::optional<Shard>& shard) {
+                                                            const std::optional<Shard>& shard) {
   using Lock = io::DirectoryLock;
   std::vector<std::unique_ptr<Lock>> locks;
   if (!shard) {

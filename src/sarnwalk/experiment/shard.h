@@ -49,10 +49,10 @@ Shard ParseShard(std::string_view text);
 // (MAX - MIN) / STEP + 1; STEP 1 when unset). Throws UserError naming the variables if they are
 // not decimal integers, MIN is missing, or they do not describe a range of tasks (a list such as
 // --array=1,4,9, or a resubmitted part of an array: pass --shard K/N then).
-std::optional<Shard> ShardFromEnvironment(
-    const std::function<const char*(const char*)>& get = [](const char* name) {
-      return static_cast<const char*>(std::getenv(name));
-    });
+std::optional<Shard> ShardFromEnvironment(const std::function<const char*(const char*)>& get =
+                                              [](const char* name) {
+                                                return static_cast<const char*>(std::getenv(name));
+                                              });
 
 // "K/N", as --shard takes it.
 std::string ShardText(const Shard& shard);
@@ -63,6 +63,6 @@ std::string ShardLockName(const Shard& shard);
 // for no shard the exclusive records/.lock, for a shard the shared records/.lock and its own
 // exclusive lock; throws UserError naming the lock file held by another process.
 std::vector<std::unique_ptr<io::DirectoryLock>> LockRecords(const std::filesystem::path& records,
-                                                           const std::optional<Shard>& shard);
+                                                            const std::optional<Shard>& shard);
 
 }  // namespace sarnwalk::experiment

@@ -206,7 +206,8 @@ std::optional<nlohmann::json> MatchingRecord(std::string_view text, const nlohma
 
 std::optional<nlohmann::json> ReusableRecord(std::string_view text, const nlohmann::json& params) {
   auto old = MatchingRecord(text, params);
-  if (old && (*old)["status"] != "ok") return std::nullopt;  // an error or unstable trial runs again
+  if (old && (*old)["status"] != "ok")
+    return std::nullopt;  // an error or unstable trial runs again
   return old;
 }
 

@@ -20,7 +20,6 @@
 //     "ok" (an error or unstable trial is run again) and was made with the same parameters and the
 //     same commit of sarnwalk (with uncommitted changes, "<commit>+dirty" does not tell edits
 //     apart: use a new records folder then).
-#include <concepts>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -72,9 +71,9 @@ struct SweepFolder {
   std::filesystem::path records;  // "" = no records (and no reuse)
   std::optional<Shard> shard;     // run only this shard's trials (shard.h); none = all of them
   SweepFolder() = default;
-  template <class P>
-    requires std::constructible_from<std::filesystem::path, const P&>
-  SweepFolder(const P& path) : records(path) {}  // NOLINT: a path is a folder without shards
+  // a folder without shards (implicit: a path is a records folder)
+  SweepFolder(const std::filesystem::path& path) : records(path) {}  // NOLINT
+  SweepFolder(const char* path) : records(path) {}                   // NOLINT
   SweepFolder(std::filesystem::path path, std::optional<Shard> part)
       : records(std::move(path)), shard(part) {}
 };

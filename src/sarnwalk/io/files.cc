@@ -112,7 +112,7 @@ int DirectoryLock::RemoveStaleTemporaries(
 }
 
 bool LockIsHeld(const std::filesystem::path& file) {
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(file.c_str(), O_RDWR | O_CLOEXEC);  // NFS: an exclusive flock needs write
   if (fd < 0) return false;
   const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);  // releases the lock if it was had

@@ -166,7 +166,7 @@ for _ in $(seq 600); do
   fi
   sleep 0.1
 done
-for _ in $(seq 100); do [ -z "$(squeue -h -j "$job")" ] && break; sleep 0.2; done
+for _ in $(seq 3000); do [ -z "$(squeue -h -j "$job")" ] && break; sleep 0.2; done
 left=$(ls "$out"/records/*.json | wc -l)
 say "shard 1 resubmitted (job $job), cancelled mid-run: $cancelled ($left of $before records)"
 if [ "$cancelled" = yes ] && [ "$left" -lt "$before" ]; then

@@ -29,7 +29,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 # The Slurm job array on a real one-node Slurm on this machine (tests/cluster/run_cluster_test.sh,
-# docs/cluster.md): installs slurm-wlm and munge if missing; about 40 s.
+# docs/cluster.md): installs slurm-wlm and munge if missing; under a minute.
 test-cluster: build
 	bash tests/cluster/run_cluster_test.sh $(BUILD)
 

@@ -156,7 +156,9 @@ TEST(Calibration, CalibratedThresholdsHoldOnOtherSeeds) {
                   plan[k].id.c_str(), listen ? "listening" : "acting", theta[k], searching,
                   stances);
       EXPECT_GT(stances, 50);
-      if (listen) EXPECT_LE(searching, 0.10 * stances) << plan[k].id;
+      if (listen) {
+        EXPECT_LE(searching, 0.10 * stances) << plan[k].id;
+      }
     }
   }
 }

@@ -19,6 +19,8 @@ packages=(
   # the report page's check (tools/report/check_page.py): a headless browser, and scipy for the
   # empty-image test (numpy and PIL come with python3-matplotlib)
   chromium python3-scipy
+  # the live viewer's test (sarnwalk.view) runs under a virtual X server
+  xvfb
 )
 
 missing=()

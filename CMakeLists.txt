@@ -9,6 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# the libraries are linked into the Python module (a shared object) too: position-independent
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings are errors in CI (CI=true in the environment) or on request.
 if(DEFINED ENV{CI})
@@ -74,6 +76,12 @@ sarnwalk_module(control DEPS sarnwalk_neural sarnwalk_forward_model)
 sarnwalk_module(experiment DEPS sarnwalk_control sarnwalk_sim sarnwalk_io Threads::Threads)
 sarnwalk_module(reproduce DEPS sarnwalk_experiment)
 
+# the Python package (cmake/python.cmake, python/, docs/python.md)
+option(SARNWALK_PYTHON "build the Python package's compiled core (nanobind)" ON)
+if(SARNWALK_PYTHON)
+  include(cmake/python.cmake)
+endif()
+
 file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sarnwalk/cli/*.cc)
 add_executable(sarnwalk ${_cli_src})
 target_compile_options(sarnwalk PRIVATE ${SARNWALK_WARNINGS})
@@ -133,6 +141,18 @@ endforeach()
 add_test(NAME Install.RunsFromAnyFolder
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.RunsFromAnyFolder PROPERTIES LABELS install)
+
+# the Python package's tests (tests/python/, pytest with the venv's Python) on the build tree's
+# package; they compare with the CLI binary of this build
+if(SARNWALK_PYTHON)
+  add_test(NAME Python.Pytest
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                   SARNWALK_BINARY=$<TARGET_FILE:sarnwalk> XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache
+                   MUJOCO_GL=osmesa PYOPENGL_PLATFORM=osmesa
+                   ${SARNWALK_VENV}/bin/python -m pytest -q -p no:cacheprovider
+                   ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 900)
+endif()
 
 # the report page (tools/report/) on a fixture made at test time (tests/report/report_page_test.sh);
 # system Python and Debian's chromium, both from scripts/install-deps.sh

@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   liblodepng-dev libosmesa6-dev
-  ffmpeg python3-matplotlib python3-venv clang-format
+  ffmpeg python3-matplotlib python3-venv python3-dev clang-format
   clang libclang-rt-14-dev
   # the report page's check (tools/report/check_page.py): a headless browser, and scipy for the
   # empty-image test (numpy and PIL come with python3-matplotlib)

@@ -10,6 +10,15 @@
 namespace sarnwalk::control {
 namespace {
 
+// the reflexes' joint offsets times `gain` (AdaptiveController::Modulate).
+void ScaleOffsets(double gain, neural::LegAdaptation& a) {
+  for (int i = 0; i < kNumLegs; ++i) {
+    a.tc_offset_deg[i] *= gain;
+    a.ctr_offset_deg[i] *= gain;
+    a.fti_offset_deg[i] *= gain;
+  }
+}
+
 neural::LocomotionParams NetworkParams(const ControllerConfig& config) {
   neural::LocomotionParams p;
   p.mi = neural::GaitMi(config.gait);
@@ -195,6 +204,7 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
   }
   // the posture offsets (the body lift) act from the first tick in both conditions
   neural::LegAdaptation applied = adaptation_;
+  if (reflex_gain_ != 1.0) ScaleOffsets(reflex_gain_, applied);
   for (int i = 0; i < kNumLegs; ++i) {
     applied.ctr_offset_deg[i] += params_.reflex.stance_ctr;
     applied.fti_offset_deg[i] += params_.reflex.stance_fti;
@@ -206,6 +216,14 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
   }
   ++ticks_;
   return command;
+}
+
+void AdaptiveController::Modulate(double mi, double reflex_gain) {
+  if (!(reflex_gain >= 0.0 && reflex_gain <= 2.0)) {
+    throw UserError("reflex_gain must be in [0, 2], got " + FormatNumber(reflex_gain));
+  }
+  network_.SetMi(mi);
+  reflex_gain_ = reflex_gain;
 }
 
 void AdaptiveController::DescribeSignals(std::vector<SignalInfo>& out) const {

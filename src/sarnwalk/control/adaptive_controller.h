@@ -53,6 +53,12 @@ class AdaptiveController final : public Controller {
   // offsets, the backbone, the gap crossing's G and k and the climbing neurons n0, n4.
   void DescribeSignals(std::vector<SignalInfo>& out) const override;
   void AppendSignals(std::vector<double>& row) const override;
+  // modulation from outside (the Python package's Gymnasium environments): the CPG's MI from the
+  // next tick on (neural/cpg.h; it sets the gait's frequency), and a gain on the reflexes' joint
+  // offsets (tc, ctr, fti; 1 = as the rule computes them, 0 = none). Throws UserError for mi
+  // outside [0, 0.5] or reflex_gain outside [0, 2].
+  void Modulate(double mi, double reflex_gain);
+  double reflex_gain() const { return reflex_gain_; }
 
   const ReflexState& reflex_state() const { return reflexes_.state(); }
   const neural::LegAdaptation& adaptation() const { return adaptation_; }
@@ -77,6 +83,7 @@ class AdaptiveController final : public Controller {
   std::array<double, kNumLegs> rf_{};   // predictions for the last efference copies
   std::array<double, kNumLegs> ctr_{};  // the last efference copies
   long ticks_ = 0;
+  double reflex_gain_ = 1.0;  // Modulate
 };
 
 }  // namespace sarnwalk::control

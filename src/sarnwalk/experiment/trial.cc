@@ -132,32 +132,7 @@ sim::CourseWorld PlaceStart(const sim::CourseWorld& world, const TrialParams& p)
   return placed;
 }
 
-// one running trial: its world, controller and simulation, the metrics and the rules.
-class TrialRun {
- public:
-  TrialRun(const ResolvedTrial& trial, const std::string& robot_xml, const TrialHooks& hooks);
-  // one control tick; false once the trial has ended (duration, instability, fall, goal).
-  bool Tick();
-  // the result of the ticks so far (without the wall-clock fields).
-  TrialResult Finish();
-
- private:
-  void Record(const MotorCommand& command);
-
-  const TrialParams& p_;
-  const TrialHooks& hooks_;
-  const sim::CourseWorld world_;
-  const std::unique_ptr<control::Controller> controller_;
-  sim::Simulation sim_;
-  const long max_ticks_;
-  SensorFrame frame_;
-  TrialMetrics metrics_;
-  const FallRule fall_;
-  TrialResult r_;
-  const bool rows_;  // the series' rows are computed (kept, or given to hooks_.on_row)
-  std::vector<std::string> columns_;
-  std::vector<double> sinks_, row_;
-};
+}  // namespace
 
 TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
                    const TrialHooks& hooks)
@@ -199,7 +174,15 @@ void TrialRun::Record(const MotorCommand& command) {
 
 bool TrialRun::Tick() {
   if (r_.ticks >= max_ticks_) return false;
-  const MotorCommand& command = controller_->Step(frame_);
+  return Advance(controller_->Step(frame_));
+}
+
+bool TrialRun::TickWith(const MotorCommand& command) {
+  if (r_.ticks >= max_ticks_) return false;
+  return Advance(command);
+}
+
+bool TrialRun::Advance(const MotorCommand& command) {
   frame_ = sim_.Step(command);
   if (sim_.status() != sim::SimStatus::kOk) {
     r_.status = "unstable";
@@ -234,7 +217,12 @@ TrialResult TrialRun::Finish() {
   return std::move(r_);
 }
 
-}  // namespace
+TrialResult TrialRun::Summary() const {
+  TrialResult r = r_;
+  metrics_.WriteTo(frame_, r);
+  r.warnings = sim_.warning_count();
+  return r;
+}
 
 bool ResolvedTrial::needs_models() const {
   return params.controller == "adaptive" && params.forward_model != "none";

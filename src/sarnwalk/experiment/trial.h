@@ -31,7 +31,9 @@
 
 #include "sarnwalk/control/controller.h"
 #include "sarnwalk/control/reflexes.h"
+#include "sarnwalk/experiment/trial_metrics.h"
 #include "sarnwalk/experiment/trial_result.h"
+#include "sarnwalk/experiment/trial_rules.h"
 #include "sarnwalk/forward_model/forward_model.h"
 #include "sarnwalk/forward_model/registry.h"
 #include "sarnwalk/sim/course.h"
@@ -151,6 +153,51 @@ struct TrialHooks {
   // the trial compute the rows even if it does not keep them (record_series false).
   std::function<void(const std::vector<std::string>& columns, const std::vector<double>& row)>
       on_row;
+};
+
+// one running trial, a tick at a time: its world, controller and simulation, the metrics and the
+// rules. RunTrial is `while (run.Tick()) {}` and Finish(); stepping it from outside (the Python
+// package's Gymnasium environments and live viewer) gives the same ticks. Keeps references to
+// `trial` and `hooks`, which must outlive it. Throws UserError as RunTrial (but does not check for
+// forward models: RunTrial does).
+class TrialRun {
+ public:
+  TrialRun(const ResolvedTrial& trial, const std::string& robot_xml, const TrialHooks& hooks);
+  // one control tick; false once the trial has ended (duration, instability, fall, goal).
+  bool Tick();
+  // one control tick with `command` instead of the controller's (which does not step): for an
+  // agent that sends the 19 motor commands itself. The same rules end the trial.
+  bool TickWith(const MotorCommand& command);
+  // the result of the ticks so far (without the wall-clock fields); the run is used up.
+  TrialResult Finish();
+  // the same as a copy, the run goes on.
+  TrialResult Summary() const;
+
+  const SensorFrame& frame() const { return frame_; }  // the sensors after the last tick
+  sim::Simulation& sim() { return sim_; }
+  const sim::Simulation& sim() const { return sim_; }
+  control::Controller& controller() { return *controller_; }
+  const sim::CourseWorld& world() const { return world_; }
+  long ticks() const { return r_.ticks; }
+  long max_ticks() const { return max_ticks_; }
+
+ private:
+  void Record(const MotorCommand& command);
+  bool Advance(const MotorCommand& command);  // the tick after the command
+
+  const TrialParams& p_;
+  const TrialHooks& hooks_;
+  const sim::CourseWorld world_;
+  const std::unique_ptr<control::Controller> controller_;
+  sim::Simulation sim_;
+  const long max_ticks_;
+  SensorFrame frame_;
+  TrialMetrics metrics_;
+  const FallRule fall_;
+  TrialResult r_;
+  const bool rows_;  // the series' rows are computed (kept, or given to hooks_.on_row)
+  std::vector<std::string> columns_;
+  std::vector<double> sinks_, row_;
 };
 
 // runs a resolved trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError

@@ -58,7 +58,9 @@ Eigen::VectorXd MackeyGlass(int samples, double x0) {
   constexpr int kDelay = 170, kPerSample = 10, kTransient = 1000;  // steps of h, samples
   const int total_steps = (kTransient + samples) * kPerSample;
   std::vector<double> x(kDelay + 1 + total_steps, x0);  // x[kDelay] is time 0
-  auto f = [](double xt, double xd) { return kBeta * xd / (1.0 + std::pow(xd, kPow)) - kGamma * xt; };
+  auto f = [](double xt, double xd) {
+    return kBeta * xd / (1.0 + std::pow(xd, kPow)) - kGamma * xt;
+  };
   for (int s = 0; s < total_steps; ++s) {
     const int i = kDelay + s;
     const double xd0 = x[i - kDelay], xd1 = x[i - kDelay + 1], xdm = 0.5 * (xd0 + xd1);
@@ -73,16 +75,9 @@ Eigen::VectorXd MackeyGlass(int samples, double x0) {
   return out;
 }
 
-namespace {
-
-struct TaskData {
-  Eigen::VectorXd u;  // input per step (T)
-  Eigen::MatrixXd y;  // target for the state after step t (T x M)
-};
-
-TaskData MakeTask(const BenchmarkParams& p, std::uint64_t data_seed) {
+BenchmarkData MakeBenchmarkData(const BenchmarkParams& p, std::uint64_t data_seed) {
   const int total = p.washout + p.train + p.test;
-  TaskData d;
+  BenchmarkData d;
   Rng rng(data_seed);
   if (p.task == "narma10") {
     Eigen::VectorXd ny;
@@ -113,6 +108,8 @@ TaskData MakeTask(const BenchmarkParams& p, std::uint64_t data_seed) {
   return d;
 }
 
+namespace {
+
 double Correlation2(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const double n = static_cast<double>(a.size());
   const double ma = a.mean(), mb = b.mean();
@@ -124,8 +121,8 @@ double Correlation2(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 
 // times reservoir Step + features + RLS update over the training steps; returns us per step.
-double TimeOnlinePath(const BenchmarkParams& p, Reservoir& res, const TaskData& d, RlsReadout& rls,
-                      Eigen::VectorXd& f) {
+double TimeOnlinePath(const BenchmarkParams& p, Reservoir& res, const BenchmarkData& d,
+                      RlsReadout& rls, Eigen::VectorXd& f) {
   const int n = res.units();
   res.Reset();
   for (int t = 0; t < p.washout; ++t) res.Step(d.u(t));
@@ -145,8 +142,9 @@ BenchmarkResult RunBenchmark(const BenchmarkParams& params) {
   Validate(p);
   CheckReservoirParams(p.reservoir, "reservoir.");
   if (p.reservoir.inputs != 1) {
-    throw UserError("benchmarks drive the reservoir with 1 input; reservoir.inputs must be 1, got " +
-                    std::to_string(p.reservoir.inputs));
+    throw UserError(
+        "benchmarks drive the reservoir with 1 input; reservoir.inputs must be 1, got " +
+        std::to_string(p.reservoir.inputs));
   }
   BenchmarkResult result;
   result.task = p.task;
@@ -155,7 +153,7 @@ BenchmarkResult RunBenchmark(const BenchmarkParams& params) {
   result.readout = p.readout;
   result.adapt = p.adapt;
 
-  const TaskData d = MakeTask(p, p.reservoir.seed + 4096);
+  const BenchmarkData d = MakeBenchmarkData(p, BenchmarkDataSeed(p));
   Reservoir res(p.reservoir);
   result.spectral_radius = res.EffectiveSpectralRadius();
   if (p.adapt != "none") {

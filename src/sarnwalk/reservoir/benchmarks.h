@@ -102,6 +102,19 @@ struct BenchmarkResult {
   std::string reason;          // why, when not ok
 };
 
+// the input and target series of a benchmark task (washout + train + test steps).
+struct BenchmarkData {
+  Eigen::VectorXd u;  // input per step (T)
+  Eigen::MatrixXd y;  // target for the state after step t (T x M)
+};
+// the series of params.task drawn from `data_seed` (RunBenchmark uses BenchmarkDataSeed);
+// throws UserError for a memory-capacity washout shorter than its largest delay.
+BenchmarkData MakeBenchmarkData(const BenchmarkParams& params, std::uint64_t data_seed);
+// the data seed of a benchmark: the reservoir's seed + 4096.
+inline std::uint64_t BenchmarkDataSeed(const BenchmarkParams& params) {
+  return params.reservoir.seed + 4096;
+}
+
 // runs one benchmark; throws UserError for bad params.
 BenchmarkResult RunBenchmark(const BenchmarkParams& params);
 

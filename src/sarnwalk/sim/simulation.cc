@@ -297,4 +297,14 @@ const SensorFrame& Simulation::Step(const MotorCommand& command) {
   return frame_;
 }
 
+mjModel* Simulation::ReleaseModel() {
+  model_.get_deleter().owner = false;
+  return model_.get();
+}
+
+void Simulation::UseData(mjData* data) {
+  mj_copyData(data, model_.get(), data_.get());
+  data_ = UniqueMjData(data, MjDataDeleter{.owner = false});
+}
+
 }  // namespace sarnwalk::sim

@@ -60,8 +60,19 @@ struct SimParams {
 
 enum class SimStatus : int { kOk, kUnstable, kCount };  // kUnstable: NaN, MuJoCo error or blow-up
 
-struct MjModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
-struct MjDataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
+// `owner` false: the object belongs to someone else (Simulation::ReleaseModel, UseData)
+struct MjModelDeleter {
+  bool owner = true;
+  void operator()(mjModel* m) const {
+    if (owner) mj_deleteModel(m);
+  }
+};
+struct MjDataDeleter {
+  bool owner = true;
+  void operator()(mjData* d) const {
+    if (owner) mj_deleteData(d);
+  }
+};
 using UniqueMjModel = std::unique_ptr<mjModel, MjModelDeleter>;
 using UniqueMjData = std::unique_ptr<mjData, MjDataDeleter>;
 
@@ -101,6 +112,14 @@ class Simulation {
   const SensorFrame& sensors() const { return frame_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  // sharing the MuJoCo objects with another owner (MuJoCo's Python package, whose MjModel takes
+  // ownership of a raw mjModel*): ReleaseModel hands the compiled model over (the simulation goes
+  // on using it; the new owner deletes it after the simulation is gone); UseData copies the state
+  // into `data` (made for model(), e.g. a Python MjData of the released model), goes on stepping
+  // that one and frees its own; `data` stays the caller's. Steps on the shared objects give the
+  // same bits as on the own ones.
+  mjModel* ReleaseModel();
+  void UseData(mjData* data);
   const CourseWorld& world() const { return world_; }
   const SimParams& params() const { return params_; }
   // the composed MJCF (robot + course) that was compiled.

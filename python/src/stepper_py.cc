@@ -25,10 +25,10 @@ constexpr size_t kObservationSize = size_t{kNumMotors} + 3 + 2 + 2 * size_t{kNum
 using Observation = nb::ndarray<double, nb::numpy, nb::shape<kObservationSize>, nb::c_contig>;
 using Command = nb::ndarray<const double, nb::shape<kNumMotors>, nb::c_contig>;
 
-// how a tick ended the trial (or not), for Python: 0 running, 1 time is up, 2 fell, 3 unstable,
-// 4 goal reached (with stop_at_goal).
+// how a tick ended the trial (or not), for Python: 0 running, 1 time is up (this was the last
+// tick), 2 fell, 3 unstable, 4 goal reached (with stop_at_goal).
 int Outcome(bool running, const experiment::TrialRun& run) {
-  if (running) return 0;
+  if (running) return run.ticks() < run.max_ticks() ? 0 : 1;
   const experiment::TrialResult r = run.Summary();
   if (r.status != "ok") return 3;
   if (r.fell) return 2;

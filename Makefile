@@ -4,8 +4,9 @@ BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 OUT   ?= runs
 CMAKE_FLAGS ?=
+VENV  ?= .venv
 
-.PHONY: all deps configure build run test bench fuzz format clean
+.PHONY: all deps configure build python-path run test bench fuzz format clean
 
 all: build
 
@@ -19,6 +20,14 @@ configure: deps $(BUILD)/CMakeCache.txt
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+	@$(MAKE) --no-print-directory python-path
+
+# `import sarnwalk` in the venv: the package the build just made ($(BUILD)/python, with links to
+# python/sarnwalk), put on the venv's path by a .pth file (docs/python.md)
+python-path:
+	@site=$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])') && \
+	  echo "$(abspath $(BUILD))/python" > "$$site/sarnwalk-build.pth" && \
+	  echo "python: import sarnwalk in $(VENV) loads $(abspath $(BUILD))/python/sarnwalk"
 
 # The main job: the reproduction report of every figure (README.md); prints where the report is.
 run: build

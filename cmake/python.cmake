@@ -46,6 +46,6 @@ add_dependencies(sarnwalk_python sarnwalk_python_files)
 
 if(SKBUILD)
   set_target_properties(sarnwalk_python PROPERTIES INSTALL_RPATH "$ORIGIN/../mujoco")
-  install(TARGETS sarnwalk_python LIBRARY DESTINATION sarnwalk)
-  install(FILES models/amos2.xml DESTINATION sarnwalk/models)
+  install(TARGETS sarnwalk_python LIBRARY DESTINATION sarnwalk COMPONENT python)
+  install(FILES models/amos2.xml DESTINATION sarnwalk/models COMPONENT python)
 endif()

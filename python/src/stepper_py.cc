@@ -62,13 +62,20 @@ class Trial {
   }
   // one tick of the adaptive controller with its MI and reflex gain set first.
   int StepModulated(double mi, double reflex_gain, Observation obs) {
-    auto* adaptive = dynamic_cast<control::AdaptiveController*>(&run_->controller());
-    if (adaptive == nullptr) {
-      throw UserError("modulation needs the adaptive controller, got '" +
-                      std::string(run_->controller().name()) + "'");
-    }
-    adaptive->Modulate(mi, reflex_gain);
+    Adaptive().Modulate(mi, reflex_gain);
     return Step(obs);
+  }
+  // the adaptive controller's CPG MI now (the gait's until modulated).
+  double Mi() { return Adaptive().network().mi(); }
+  // the rest of the trial in the C++ loop (RunTrial's `while (run.Tick())`); the ticks run.
+  long RunToEnd() {
+    const long start = run_->ticks();
+    {
+      nb::gil_scoped_release release;
+      while (run_->Tick()) {
+      }
+    }
+    return run_->ticks() - start;
   }
   void Observe(Observation obs) const {
     const SensorFrame& f = run_->frame();
@@ -78,6 +85,15 @@ class Trial {
     o = std::copy(f.body_rpy.begin(), f.body_rpy.end(), o);
     o = std::copy(f.front_range.begin(), f.front_range.end(), o);
     std::copy(f.leg_ir.begin(), f.leg_ir.end(), o);
+  }
+
+  control::AdaptiveController& Adaptive() {
+    auto* adaptive = dynamic_cast<control::AdaptiveController*>(&run_->controller());
+    if (adaptive == nullptr) {
+      throw UserError("modulation needs the adaptive controller, got '" +
+                      std::string(run_->controller().name()) + "'");
+    }
+    return *adaptive;
   }
 
   // hands the model over to Python's MjModel._from_model_ptr (once); its address.
@@ -132,9 +148,11 @@ void BindStepper(nb::module_& m) {
       .def("step_motors", &Trial::StepMotors, arg("command"), arg("obs"))
       .def("step_modulated", &Trial::StepModulated, arg("mi"), arg("reflex_gain"), arg("obs"))
       .def("observe", &Trial::Observe, arg("obs"))
+      .def("run_to_end", &Trial::RunToEnd)
       .def("release_model", &Trial::ReleaseModel)
       .def("use_data", &Trial::UseData, arg("model"), arg("data"), arg("data_address"))
       .def("summary_json", &Trial::SummaryJson)
+      .def_prop_ro("mi", &Trial::Mi)
       .def_prop_ro("time", &Trial::time)
       .def_prop_ro("position", &Trial::position)
       .def_prop_ro("ticks", &Trial::ticks)

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import functools
+import json
 
 import numpy as np
 
@@ -148,7 +149,7 @@ def run_benchmark(task: str = "narma10", *, units: int = 30, seed: int = 1, read
     washout, train, test, ridge, mc_max_delay, mg_horizon, reservoir__*, rls__*, pretrain__*."""
     params = dict(task=task, readout=readout, adapt=adapt, **params)
     sets = assignments(params) + assignments({"units": units, "seed": seed}, "reservoir.")
-    return _core.run_benchmark(sets)
+    return json.loads(_core.run_benchmark(sets))
 
 
 def benchmark_data(task: str = "narma10", *, seed: int = 1, **params) -> tuple[np.ndarray, np.ndarray]:

@@ -174,29 +174,17 @@ BenchmarkParams BenchmarkFrom(const std::vector<std::string>& sets) {
   return p;
 }
 
-// the result with the keys of `reservoir-bench --format json`, and the rest of the result.
-nb::dict RunBenchmark(const std::vector<std::string>& sets) {
+// the JSON text of `reservoir-bench --format json`, with the spectral radius of g W^rec added.
+std::string RunBenchmark(const std::vector<std::string>& sets) {
   const BenchmarkParams p = BenchmarkFrom(sets);
   reservoir::BenchmarkResult r;
   {
     nb::gil_scoped_release release;
     r = reservoir::RunBenchmark(p);
   }
-  nb::dict d;
-  d["task"] = r.task;
-  d["units"] = r.units;
-  d["seed"] = r.seed;
-  if (r.has_nrmse && std::isfinite(r.nrmse)) d["nrmse"] = r.nrmse;
-  if (r.has_memory_capacity && std::isfinite(r.memory_capacity)) {
-    d["memory_capacity"] = r.memory_capacity;
-  }
-  d["us_per_step"] = r.us_per_step;
-  d["readout"] = r.readout;
-  d["adapt"] = r.adapt;
-  d["status"] = r.status;
-  if (r.status != "ok") d["reason"] = r.reason;
-  d["spectral_radius"] = r.spectral_radius;
-  return d;
+  nlohmann::json j = reservoir::BenchmarkJson(r);
+  j["spectral_radius"] = r.spectral_radius;
+  return j.dump();
 }
 
 std::pair<VectorXd, MatrixXd> BenchmarkData(const std::vector<std::string>& sets) {

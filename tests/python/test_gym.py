@@ -10,17 +10,10 @@ ENV_IDS = [f"sarnwalk/{name}" for name in sarnwalk.gym.ENVIRONMENTS]
 
 
 @pytest.mark.filterwarnings("ignore::UserWarning")
+@pytest.mark.parametrize("action_mode", ["motors", "modulation"])
 @pytest.mark.parametrize("env_id", ENV_IDS)
-def test_check_env_motors(env_id):
-    env = gymnasium.make(env_id, render_mode="rgb_array", duration=1.0)
-    check_env(env.unwrapped)
-    env.close()
-
-
-@pytest.mark.filterwarnings("ignore::UserWarning")
-@pytest.mark.parametrize("env_id", ENV_IDS)
-def test_check_env_modulation(env_id):
-    env = gymnasium.make(env_id, action_mode="modulation", duration=1.0)
+def test_check_env(env_id, action_mode):
+    env = gymnasium.make(env_id, action_mode=action_mode, render_mode="rgb_array", duration=1.0)
     check_env(env.unwrapped)
     env.close()
 

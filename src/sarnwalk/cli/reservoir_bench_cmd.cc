@@ -5,10 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "sarnwalk/cli/commands.h"
 #include "sarnwalk/common/error.h"
@@ -80,7 +79,8 @@ std::string RenderText(const reservoir::BenchmarkParams& p, const reservoir::Ben
   }
   s << "\n";
   if (r.status != "ok") s << "status: " << r.status << " (" << r.reason << ")\n";
-  if (r.has_nrmse) s << "nrmse: " << Fixed(r.nrmse, 4) << "  (NRMSE = RMSE / std of the target, test set)\n";
+  if (r.has_nrmse)
+    s << "nrmse: " << Fixed(r.nrmse, 4) << "  (NRMSE = RMSE / std of the target, test set)\n";
   if (r.has_memory_capacity) {
     const int k = p.mc_max_delay > 0 ? p.mc_max_delay : 2 * r.units;
     s << "memory_capacity: " << Fixed(r.memory_capacity, 3) << "  (sum over delays 1.." << k
@@ -92,20 +92,7 @@ std::string RenderText(const reservoir::BenchmarkParams& p, const reservoir::Ben
 }
 
 std::string RenderJson(const reservoir::BenchmarkResult& r) {
-  nlohmann::json j;
-  j["task"] = r.task;
-  j["units"] = r.units;
-  j["seed"] = r.seed;
-  if (r.has_nrmse && std::isfinite(r.nrmse)) j["nrmse"] = r.nrmse;
-  if (r.has_memory_capacity && std::isfinite(r.memory_capacity)) {
-    j["memory_capacity"] = r.memory_capacity;
-  }
-  j["us_per_step"] = r.us_per_step;
-  j["readout"] = r.readout;
-  j["adapt"] = r.adapt;
-  j["status"] = r.status;
-  if (r.status != "ok") j["reason"] = r.reason;
-  return j.dump(2) + "\n";
+  return reservoir::BenchmarkJson(r).dump(2) + "\n";
 }
 
 }  // namespace

@@ -221,4 +221,21 @@ BenchmarkResult RunBenchmark(const BenchmarkParams& params) {
   return result;
 }
 
+nlohmann::json BenchmarkJson(const BenchmarkResult& r) {
+  nlohmann::json j;
+  j["task"] = r.task;
+  j["units"] = r.units;
+  j["seed"] = r.seed;
+  if (r.has_nrmse && std::isfinite(r.nrmse)) j["nrmse"] = r.nrmse;
+  if (r.has_memory_capacity && std::isfinite(r.memory_capacity)) {
+    j["memory_capacity"] = r.memory_capacity;
+  }
+  j["us_per_step"] = r.us_per_step;
+  j["readout"] = r.readout;
+  j["adapt"] = r.adapt;
+  j["status"] = r.status;
+  if (r.status != "ok") j["reason"] = r.reason;
+  return j;
+}
+
 }  // namespace sarnwalk::reservoir

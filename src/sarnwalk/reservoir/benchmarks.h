@@ -33,6 +33,7 @@
 // "adapt": none | ip | ip+tau runs pretraining.h on the washout + train inputs before training.
 // Series seed = reservoir seed + 4096, so --seed changes both weights and data.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sarnwalk/common/params.h"
@@ -114,6 +115,10 @@ BenchmarkData MakeBenchmarkData(const BenchmarkParams& params, std::uint64_t dat
 inline std::uint64_t BenchmarkDataSeed(const BenchmarkParams& params) {
   return params.reservoir.seed + 4096;
 }
+
+// the result as `reservoir-bench --format json` writes it: task, units, seed, nrmse or
+// memory_capacity (when finite), us_per_step, readout, adapt, status, reason (when not ok).
+nlohmann::json BenchmarkJson(const BenchmarkResult& result);
 
 // runs one benchmark; throws UserError for bad params.
 BenchmarkResult RunBenchmark(const BenchmarkParams& params);

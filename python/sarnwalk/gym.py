@@ -136,7 +136,10 @@ class AmosEnv(gymnasium.Env):
             self._camera.trackbodyid = self.trial.rear_body_id
             self._camera.distance, self._camera.elevation = 1.6, -25.0
             self._camera.azimuth = 135.0
-        self._renderer.update_scene(self.trial.data, camera=self._camera)
+            self._option = mujoco.MjvOption()  # without the range sensors' rays
+            self._option.flags[mujoco.mjtVisFlag.mjVIS_RANGEFINDER] = False
+        self._renderer.update_scene(self.trial.data, camera=self._camera,
+                                    scene_option=self._option)
         return self._renderer.render()
 
     def close(self):

@@ -67,6 +67,7 @@ class AmosEnv(gymnasium.Env):
                              f"got '{action_mode}'")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or rgb_array, got '{render_mode}'")
+        seed = int(trial_params.pop("seed", 1))  # the first trial's; reset(seed=) sets the others
         trial_params.setdefault("controller", "adaptive")
         trial_params.setdefault("forward_model", "none")
         self.course, self.action_mode, self.render_mode = course, action_mode, render_mode
@@ -82,7 +83,7 @@ class AmosEnv(gymnasium.Env):
         self._renderer = None
         self._renderer_model = None
         # checks the parameters now (a bad one raises ValueError here, not at reset)
-        self._make_trial(1)
+        self._make_trial(seed)
 
     def _make_trial(self, seed: int) -> None:
         self.trial = SharedTrial(self.course, seed=seed, **self._kwargs)

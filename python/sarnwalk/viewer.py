@@ -6,6 +6,7 @@ is synced after each control tick and the loop waits to keep to real time (times
 from __future__ import annotations
 
 import json
+import threading
 import time
 
 
@@ -22,7 +23,7 @@ def view(course: str = "flat", *, speed: float = 1.0, close_at_end: bool = False
 
     trial = SharedTrial(course, course_params=course_params, models=models, config=config,
                         **trial_params)
-    period = trial.control_period
+    before = set(threading.enumerate())
     with mujoco.viewer.launch_passive(trial.model, trial.data) as viewer:
         viewer.cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
         viewer.cam.trackbodyid = trial.rear_body_id
@@ -41,4 +42,8 @@ def view(course: str = "flat", *, speed: float = 1.0, close_at_end: bool = False
                     time.sleep(ahead)
         while viewer.is_running() and not close_at_end:
             time.sleep(0.05)
+    # the viewer's thread tears its window down after close(): wait for it, so that neither the
+    # end of this trial nor the end of the interpreter pulls the model from under it
+    for thread in set(threading.enumerate()) - before:
+        thread.join(timeout=10)
     return json.loads(trial.summary_json())

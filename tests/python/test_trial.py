@@ -53,8 +53,7 @@ def test_stepped_trial_equals_run_trial():
         pass
     assert reproducible(json.loads(trial.summary_json())) == reproducible(summary)
     # the Python MjData is the simulation's state
-    assert trial.data.time == pytest.approx(trial.time + params["duration"] * 0 + trial.data.time
-                                            - trial.time)
+    assert trial.data.time == pytest.approx(trial.time)
     assert np.isfinite(trial.data.qpos).all()
 
 

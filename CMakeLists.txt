@@ -9,6 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# the libraries are linked into the Python module (a shared object) too: position-independent
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings are errors in CI (CI=true in the environment) or on request.
 if(DEFINED ENV{CI})
@@ -32,6 +34,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+if(SKBUILD)  # pip install --no-build-isolation . in the venv that has MuJoCo (pyproject.toml)
+  cmake_path(GET Python_EXECUTABLE PARENT_PATH _py_bin)
+  cmake_path(GET _py_bin PARENT_PATH SARNWALK_VENV)
+  set(SARNWALK_VENV "${SARNWALK_VENV}" CACHE PATH "the venv of the Python that builds the wheel")
+endif()
 include(cmake/mujoco.cmake)  # MuJoCo's official package in .venv/
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
@@ -73,6 +80,12 @@ sarnwalk_module(forward_model DEPS sarnwalk_reservoir sarnwalk_neural)
 sarnwalk_module(control DEPS sarnwalk_neural sarnwalk_forward_model)
 sarnwalk_module(experiment DEPS sarnwalk_control sarnwalk_sim sarnwalk_io Threads::Threads)
 sarnwalk_module(reproduce DEPS sarnwalk_experiment)
+
+# the Python package (cmake/python.cmake, python/, docs/python.md)
+option(SARNWALK_PYTHON "build the Python package's compiled core (nanobind)" ON)
+if(SARNWALK_PYTHON)
+  include(cmake/python.cmake)
+endif()
 
 file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/sarnwalk/cli/*.cc)
 add_executable(sarnwalk ${_cli_src})
@@ -133,6 +146,18 @@ endforeach()
 add_test(NAME Install.RunsFromAnyFolder
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.RunsFromAnyFolder PROPERTIES LABELS install)
+
+# the Python package's tests (tests/python/, pytest with the venv's Python) on the build tree's
+# package; they compare with the CLI binary of this build
+if(SARNWALK_PYTHON)
+  add_test(NAME Python.Pytest
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                   SARNWALK_BINARY=$<TARGET_FILE:sarnwalk> XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache
+                   MUJOCO_GL=osmesa PYOPENGL_PLATFORM=osmesa
+                   ${SARNWALK_VENV}/bin/python -m pytest -q -p no:cacheprovider
+                   ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(Python.Pytest PROPERTIES LABELS python TIMEOUT 900)
+endif()
 
 # the report page (tools/report/) on a fixture made at test time (tests/report/report_page_test.sh);
 # system Python and Debian's chromium, both from scripts/install-deps.sh

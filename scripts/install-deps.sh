@@ -14,11 +14,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   liblodepng-dev libosmesa6-dev
-  ffmpeg python3-matplotlib python3-venv clang-format
+  ffmpeg python3-matplotlib python3-venv python3-dev clang-format
   clang libclang-rt-14-dev
   # the report page's check (tools/report/check_page.py): a headless browser, and scipy for the
   # empty-image test (numpy and PIL come with python3-matplotlib)
   chromium python3-scipy
+  # the live viewer's test (sarnwalk.view) runs under a virtual X server
+  xvfb
 )
 
 missing=()

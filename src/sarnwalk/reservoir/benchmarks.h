@@ -33,6 +33,7 @@
 // "adapt": none | ip | ip+tau runs pretraining.h on the washout + train inputs before training.
 // Series seed = reservoir seed + 4096, so --seed changes both weights and data.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sarnwalk/common/params.h"
@@ -101,6 +102,23 @@ struct BenchmarkResult {
   std::string status = "ok";   // "ok" or "diverged" (RLS)
   std::string reason;          // why, when not ok
 };
+
+// the input and target series of a benchmark task (washout + train + test steps).
+struct BenchmarkData {
+  Eigen::VectorXd u;  // input per step (T)
+  Eigen::MatrixXd y;  // target for the state after step t (T x M)
+};
+// the series of params.task drawn from `data_seed` (RunBenchmark uses BenchmarkDataSeed);
+// throws UserError for a memory-capacity washout shorter than its largest delay.
+BenchmarkData MakeBenchmarkData(const BenchmarkParams& params, std::uint64_t data_seed);
+// the data seed of a benchmark: the reservoir's seed + 4096.
+inline std::uint64_t BenchmarkDataSeed(const BenchmarkParams& params) {
+  return params.reservoir.seed + 4096;
+}
+
+// the result as `reservoir-bench --format json` writes it: task, units, seed, nrmse or
+// memory_capacity (when finite), us_per_step, readout, adapt, status, reason (when not ok).
+nlohmann::json BenchmarkJson(const BenchmarkResult& result);
 
 // runs one benchmark; throws UserError for bad params.
 BenchmarkResult RunBenchmark(const BenchmarkParams& params);

@@ -19,17 +19,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ARM_STYLE = {"sarn": "-", "adaptive-neuron": "--", "none": ":"}
 RULE_COLOR = {"dead-band": "C0", "manoonpong2013": "C1", "dasgupta2015": "C2", "none": "0.4"}
-PAPER = "paper (Fig. 9): SARN about 25 % faster than the adaptive neuron on every surface"
+PAPER = ("paper (Fig. 9, 10 trials per surface): SARN about 25 % faster than the adaptive neuron,\n"
+         "mean success times 1.86 min shorter on hard and about 2 min on highly elastic ground")
 
 
 def arm_name(c):
     return "none" if c["forward_model"] == "none" else f"{c['forward_model']} / {c['reflex_rule']}"
 
 
-def elastic(folder, conds):
+def elastic(folder, result):
     """plot.png: Kaplan-Meier curves of the success time per elasticity, one line per arm;
     boxes.png: success times per arm and elasticity (failures: the count below each box)."""
-    rough = [c for c in conds if c["course"] == "rough"]
+    rough = [c for c in result["conditions"] if c["course"] == "rough"]
+    protocol = ("calibrated thresholds (q = %g)" % result["calibration"][0]["quantile"]
+                if result.get("calibration") else "fixed thresholds")
     es = sorted({c["elasticity"] for c in rough})
     fig, axes = plt.subplots(1, len(es), figsize=(5 * len(es), 4.6), sharey=True)
     for ax, e in zip(axes, es):
@@ -44,7 +47,7 @@ def elastic(folder, conds):
     axes[0].set_ylabel("fraction not yet across (Kaplan-Meier)")
     handles, labels = axes[0].get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=4)
-    fig.suptitle(PAPER, fontsize=9)
+    fig.suptitle(PAPER + "\nhere: " + protocol, fontsize=9)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     fig.savefig(f"{folder}/plot.png", dpi=100)
     trials = [r for r in csv.DictReader(open(f"{folder}/trials.csv")) if r["course"] == "rough"]
@@ -62,7 +65,7 @@ def elastic(folder, conds):
             ax.text(i + 1, 1.0, n, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=8)
         ax.set_ylabel(f"success time (s)\nelasticity {e:g}")
     axes[-1].tick_params(axis="x", labelrotation=20, labelsize=8)
-    fig.suptitle(PAPER + "; numbers: successes / trials", fontsize=9)
+    fig.suptitle(PAPER + "\nhere: " + protocol + "; numbers: successes / trials", fontsize=9)
     fig.tight_layout()
     fig.savefig(f"{folder}/boxes.png", dpi=100)
 
@@ -71,7 +74,7 @@ def main(folder):
     data = json.load(open(f"{folder}/conditions.json"))
     conds = data["conditions"]
     if data["experiment"] == "elastic-terrain":
-        elastic(folder, conds)
+        elastic(folder, data)
         return
     if data["experiment"] == "gap-width":
         fig, ax = plt.subplots(figsize=(6, 3.6))

@@ -43,6 +43,7 @@ test-cluster: build
 	bash tests/cluster/run_cluster_test.sh $(BUILD)
 
 bench: build
+	cmake --build $(BUILD) -j $(JOBS) --target benchmarks
 	@for b in $(BUILD)/*_bench; do echo "== $$b"; $$b --benchmark_counters_tabular=true || exit 1; done
 
 # libFuzzer targets (clang) in build-fuzz/, each run for 60 s; non-zero on any finding (README).

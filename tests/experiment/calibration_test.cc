@@ -126,9 +126,11 @@ TEST(Calibration, CalibratedThresholdsHoldOnOtherSeeds) {
     t.params.models = LoadOrTrainModels(kind, "", testing::RobotXml());
     plan.push_back(t);
   }
-  std::vector<SweepTrial> serial = plan;
+  std::vector<SweepTrial> serial = {plan[1], plan[0]};  // one thread, the arms the other way round
   const auto arms = CalibratePlan(plan, 0.95, {}, testing::RobotXml(), 2);
-  EXPECT_EQ(CalibratePlan(serial, 0.95, {}, testing::RobotXml(), 1), arms);
+  const auto one = CalibratePlan(serial, 0.95, {}, testing::RobotXml(), 1);
+  EXPECT_EQ(one[0], arms[1]);
+  EXPECT_EQ(one[1], arms[0]);
   ASSERT_EQ(arms.size(), 2u);
   EXPECT_EQ(arms[0]["reflex_rule"], "dead-band");
   EXPECT_EQ(arms[1]["reflex_rule"], "manoonpong2013");

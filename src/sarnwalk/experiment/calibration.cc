@@ -94,11 +94,10 @@ struct Arm {
   bool operator==(const Arm&) const = default;
 };
 
-Arm ArmOf(const SweepTrial& t) {
-  const ResolvedTrial r = ResolveTrial(t.params);
-  const control::ReflexRule rule =
-      control::ResolveReflexRule(t.params.reflex, t.params.forward_model);
-  return {t.params.forward_model, std::string(control::kReflexRuleNames[static_cast<int>(rule)]),
+Arm ArmOf(const ResolvedTrial& r) {
+  const TrialParams& p = r.params;
+  const control::ReflexRule rule = control::ResolveReflexRule(p.reflex, p.forward_model);
+  return {p.forward_model, std::string(control::kReflexRuleNames[static_cast<int>(rule)]),
           r.gait()};
 }
 
@@ -220,8 +219,9 @@ nlohmann::json CalibratePlan(std::vector<SweepTrial>& plan, double q,
   std::vector<Arm> arms;
   std::vector<std::size_t> first_trial, arm_of(plan.size(), SIZE_MAX);
   for (std::size_t i = 0; i < plan.size(); ++i) {
-    if (!ResolveTrial(plan[i].params).needs_models()) continue;
-    const Arm arm = ArmOf(plan[i]);
+    const ResolvedTrial resolved = ResolveTrial(plan[i].params);  // once per trial
+    if (!resolved.needs_models()) continue;
+    const Arm arm = ArmOf(resolved);
     auto it = std::find(arms.begin(), arms.end(), arm);
     if (it == arms.end()) {
       arms.push_back(arm);

@@ -5,10 +5,13 @@ elastic-terrain: Kaplan-Meier curves of the success time per elasticity, one lin
 model / reflex rule), in plot.png, and box plots of the success times per arm in boxes.png, both
 with the paper's Fig. 9 statement. behaviours: success rate per course for the SARN forward models
 and for the control condition. gap-width: success rate against the gap width, one line per forward
-model, with the 80 % line of the summary.
+model, with the 80 % line of the summary. generalization: one panel per course family, the
+success rate (with its 95 % Wilson interval) against the swept parameter for each forward model,
+the paper's value and SARN's target range marked.
 """
 import csv
 import json
+import math
 import sys
 
 import matplotlib
@@ -70,11 +73,77 @@ def elastic(folder, result):
     fig.savefig(f"{folder}/boxes.png", dpi=100)
 
 
+MODEL_NAMES = {"sarn": "SARN", "adaptive-neuron": "adaptive neuron",
+               "none": "control (no forward model)"}
+MODEL_COLORS = {"sarn": "#1f77b4", "adaptive-neuron": "#d62728", "none": "#7f7f7f"}
+
+
+def wilson(k, n, z=1.959963984540054):
+    """the 95 % Wilson score interval of k successes in n trials"""
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def generalization(folder, result, out="plot.png"):
+    """one panel per family: success rate against the swept value, per forward model"""
+    conds = result["conditions"]
+    families = result["summary"]["families"]
+    cols = 4
+    rows = math.ceil(len(families) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.0 * rows), squeeze=False)
+    models = list(dict.fromkeys(c["forward_model"] for c in conds))
+    for ax, fam in zip(axes.flat, families):
+        cs = [c for c in conds if c["family"] == fam["family"]]
+        values = sorted({float(c["value"]) for c in cs})
+        spread = (values[-1] - values[0]) * 0.006 if len(values) > 1 else 0.0
+        for k, model in enumerate(models):
+            rows_m = sorted((float(c["value"]), c) for c in cs if c["forward_model"] == model)
+            x = [v + (k - 1) * spread for v, _ in rows_m]  # apart, so equal rates show
+            rate = [c["successes"] / c["trials"] for _, c in rows_m]
+            ci = [wilson(c["successes"], c["trials"]) for _, c in rows_m]
+            ax.errorbar(x, rate, yerr=[[r - lo for r, (lo, _) in zip(rate, ci)],
+                                       [hi - r for r, (_, hi) in zip(rate, ci)]],
+                        marker="o", ms=3, capsize=2, lw=1.2, color=MODEL_COLORS.get(model),
+                        label=MODEL_NAMES.get(model, model))
+        lo, hi = fam["target"]
+        ax.axvspan(lo, min(hi, values[-1]), color="C2", alpha=0.08, lw=0)
+        ax.axhline(result["summary"]["criterion"], ls=":", color="k", lw=0.8)
+        ax.axvline(fam["paper_value"], ls="--", color="#555555", lw=0.8)
+        title = fam["family"] + (" (" + ", ".join(fam["fixed"]) + ")" if fam["fixed"] else "")
+        ax.set_title(title + (": targets met" if fam["met"] else ": targets NOT met"), fontsize=9)
+        unit = " (%s)" % fam["unit"] if fam["unit"] else ""
+        ax.set_xlabel(fam["course"] + " " + fam["parameter"] + unit, fontsize=8)
+        ax.set_ylim(-0.05, 1.05)
+        ax.tick_params(labelsize=7)
+    for ax in list(axes.flat)[len(families):]:
+        ax.axis("off")
+    axes.flat[0].set_ylabel("success rate (95 % Wilson)", fontsize=8)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    handles += [plt.Line2D([], [], ls="--", color="#555555", lw=0.8),
+                plt.Line2D([], [], ls=":", color="k", lw=0.8),
+                plt.Rectangle((0, 0), 1, 1, color="C2", alpha=0.15)]
+    labels += ["the paper's value", "80 %", "SARN's target range"]
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8, frameon=False)
+    n = conds[0]["trials"] if conds else 0
+    fig.suptitle("Generalization: %d seed(s) per value; %d of %d families meet SARN's targets"
+                 % (n, result["summary"]["families_met"], result["summary"]["families_total"]),
+                 fontsize=10)
+    fig.tight_layout(rect=(0, 0.04, 1, 0.97))
+    fig.savefig(f"{folder}/{out}", dpi=90)
+
+
 def main(folder):
     data = json.load(open(f"{folder}/conditions.json"))
     conds = data["conditions"]
     if data["experiment"] == "elastic-terrain":
         elastic(folder, data)
+        return
+    if data["experiment"] == "generalization":
+        generalization(folder, data)
         return
     if data["experiment"] == "gap-width":
         fig, ax = plt.subplots(figsize=(6, 3.6))

@@ -17,12 +17,12 @@ TEST(ExperimentCli, BadInputNamesTheValidValuesAndExitsTwo) {
   auto r = RunCli("experiment jumping");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(
-      r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain, gap-width, sweep"),
+      r.err.find("unknown experiment 'jumping'; valid: behaviours, elastic-terrain, gap-width, generalization, sweep"),
       std::string::npos)
       << r.err;
   r = RunCli("experiment behaviours --trials 0");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("trials must be in [1, 10000], got 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trials must be in [1, 999], got 0"), std::string::npos) << r.err;
   r = RunCli("experiment behaviours --format yaml");
   EXPECT_EQ(r.exit_code, 2);
 }

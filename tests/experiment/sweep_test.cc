@@ -153,7 +153,7 @@ TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
 }
 
 TEST(Experiments, RegistryAndConditionSummaries) {
-  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain, gap-width, sweep");
+  EXPECT_EQ(ExperimentNames(), "behaviours, elastic-terrain, gap-width, generalization, sweep");
   EXPECT_THROW(FindExperiment("jumping"), UserError);
   // a tiny elastic-terrain plan: 7 arms (2 models x 3 rules, and none) x (rough, flat) x 3
   // elasticities x 1 trial, with the control models

@@ -72,8 +72,8 @@ TEST(Report, EveryFigureOnceInTheRegistry) {
     EXPECT_NE(f.run, nullptr);
     ids.emplace_back(f.name);
   }
-  for (const char* id :
-       {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "gap-width", "behaviours"}) {
+  for (const char* id : {"fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "gap-width",
+                         "behaviours", "generalization"}) {
     EXPECT_EQ(std::count(ids.begin(), ids.end(), id), 1) << id;
   }
   EXPECT_EQ(&FindFigure("fig7"), &FigureRegistry()[4]);

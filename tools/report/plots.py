@@ -21,6 +21,9 @@ import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+import plot_experiment  # noqa: E402  (tools/plot_experiment.py: the generalization panels)
+
 BACKBONE_DEG = 45.0  # degrees per normalized backbone unit
 GAITS = ["wave", "tetrapod", "caterpillar"]
 COLORS = {"sarn": "#1f77b4", "adaptive-neuron": "#d62728", "none": "#7f7f7f"}
@@ -402,8 +405,17 @@ def gap_width(out, report):
     return made
 
 
+def generalization(out, report):
+    # the experiment's own plot of its conditions.json (written by the figure's producer)
+    folder = os.path.join(out, "generalization")
+    data = json.load(open(os.path.join(folder, "conditions.json")))
+    plot_experiment.generalization(folder, data, out="generalization.png")
+    return ["generalization/generalization.png"]
+
+
 PLOTS = {"fig3": fig3, "fig4": fig4, "fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8,
-         "fig9": fig9, "gap-width": gap_width, "behaviours": behaviours}
+         "fig9": fig9, "gap-width": gap_width, "behaviours": behaviours,
+         "generalization": generalization}
 
 
 def main(argv):

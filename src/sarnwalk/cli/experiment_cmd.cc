@@ -250,7 +250,7 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
   args->trials =
       sub->add_option(
              "--trials", args->params.trials,
-             "trials per condition (seeds 1..N; default: behaviours 10, elastic-terrain 20)")
+             "trials per condition (seeds 1..N; default: elastic-terrain 20, the others 10)")
           ->transform(DecimalInteger(INT_MIN, INT_MAX));  // the range: ExperimentParams
   sub->add_option("--jobs", args->params.jobs, "worker threads (0 = all cores)")
       ->transform(DecimalInteger(INT_MIN, INT_MAX))
@@ -263,6 +263,9 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
                   "own flat-ground error peaks, e.g. 0.95 (docs/reflexes.md; 0 = the rules' "
                   "fixed thresholds)")
       ->capture_default_str();
+  sub->add_flag("--tuning", args->params.tuning,
+                "run the tuning seeds 1000..999+N instead of the evaluation seeds 1..N (for "
+                "tuning a parameter; docs/generalization.md)");
   sub->add_option("--out", args->out, "output folder (default: runs/experiment-NAME)");
   sub->add_option("--format", args->format, "output format")
       ->check(CLI::IsMember({"text", "json"}))

@@ -11,6 +11,7 @@
 #include "sarnwalk/experiment/calibration.h"
 #include "sarnwalk/experiment/elastic_analysis.h"
 #include "sarnwalk/experiment/gap_width.h"
+#include "sarnwalk/experiment/generalization.h"
 #include "sarnwalk/experiment/grid.h"
 #include "sarnwalk/experiment/provenance.h"
 #include "sarnwalk/forward_model/registry.h"
@@ -20,19 +21,6 @@ namespace sarnwalk::experiment {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// the adaptive controller with `forward_model` on `course`, seed `seed`, for `duration` s (the
-// experiment's --duration if it has one), ending at the goal.
-TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
-                          double duration, const ExperimentParams& e) {
-  TrialParams p = ExperimentTrialDefaults(course, e);
-  p.controller = "adaptive";
-  p.forward_model = forward_model;
-  p.seed = static_cast<std::uint64_t>(seed);
-  p.duration = e.duration > 0 ? e.duration : duration;
-  p.stop_at_goal = true;
-  return p;
-}
 
 std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelProvider& models) {
   struct CourseRun {
@@ -53,7 +41,7 @@ std::vector<SweepTrial> PlanBehaviours(const ExperimentParams& e, const ModelPro
     for (std::string_view kind :
          {forward_model::kDefaultForwardModel, forward_model::kNoForwardModel}) {
       const std::string fm(kind);
-      for (int seed = 1; seed <= e.trials; ++seed) {
+      for (int seed : TrialSeeds(e)) {
         SweepTrial t;
         t.id = std::string(run.label) + "_" + fm + "_" + std::to_string(seed);
         t.labels = {{"course", run.label}, {"forward_model", fm}};
@@ -110,10 +98,10 @@ std::vector<SweepTrial> PlanElastic(const ExperimentParams& e, const ModelProvid
   std::vector<SweepTrial> out;
   for (const ElasticArm& arm : ElasticArms()) {
     for (const char* course : {"rough", "flat"}) {
-      const int seeds =
-          std::string(course) == "flat" ? std::min(e.trials, kElasticFlatSeeds) : e.trials;
+      const std::vector<int> seeds =
+          std::string(course) == "flat" ? TrialSeeds(e, kElasticFlatSeeds) : TrialSeeds(e);
       for (const char* elasticity : {"1", "5", "10"}) {
-        for (int seed = 1; seed <= seeds; ++seed) {
+        for (int seed : seeds) {
           SweepTrial t = ElasticTrial(arm, course, elasticity, seed, e);
           if (arm.forward_model != forward_model::kNoForwardModel) {
             t.params.models = models(arm.forward_model);
@@ -137,7 +125,7 @@ std::vector<SweepTrial> PlanGapWidth(const ExperimentParams& e, const ModelProvi
     for (int i = 0; i <= kGapWidthSteps; ++i) {
       char width[16];
       std::snprintf(width, sizeof width, "%.2f", kGapWidthFirst + kGapWidthStep * i);
-      for (int seed = 1; seed <= e.trials; ++seed) {
+      for (int seed : TrialSeeds(e)) {
         SweepTrial t;
         t.id = "gap_" + fm + "_w" + width + "_" + std::to_string(seed);
         t.labels = {{"forward_model", fm}, {"width", width}};
@@ -200,6 +188,24 @@ std::vector<ConditionSummary> Summarize(const std::vector<std::string>& group_by
 }
 
 }  // namespace
+
+std::vector<int> TrialSeeds(const ExperimentParams& e, int at_most) {
+  const int first = e.tuning ? kTuningSeedFirst : 1;
+  std::vector<int> seeds;
+  for (int k = 0; k < std::min(e.trials, at_most); ++k) seeds.push_back(first + k);
+  return seeds;
+}
+
+TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
+                          double duration, const ExperimentParams& e) {
+  TrialParams p = ExperimentTrialDefaults(course, e);
+  p.controller = "adaptive";
+  p.forward_model = forward_model;
+  p.seed = static_cast<std::uint64_t>(seed);
+  p.duration = e.duration > 0 ? e.duration : duration;
+  p.stop_at_goal = true;
+  return p;
+}
 
 TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentParams& params) {
   const TrialParams defaults = TrialDefaultsFor(course);
@@ -265,6 +271,12 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
        {"forward_model", "width"},
        &PlanGapWidth,
        &GapWidthAnalysis},
+      {"generalization",
+       "each course family swept over its parameter: SARN, adaptive-neuron and no forward model",
+       {"family", "value", "forward_model"},
+       &PlanGeneralization,
+       &GeneralizationAnalysis,
+       &GeneralizationText},
       {"sweep",
        "a parameter sweep on one course (--course): the cross product of --grid KEY=v1,v2,...",
        {},

@@ -17,6 +17,11 @@
 //                    width without forward models and with each kind of the registry; the
 //                    summary gives each kind's widest width crossed in at least 80 % of the
 //                    trials (gap_width.h).
+//   generalization   every course family swept over its parameter (obstacle height, gap width,
+//                    the second gap, rough max_height at five elasticities, stair riser and
+//                    tread, friction) with SARN, the adaptive neuron and no forward model, N
+//                    trials per value; the summary checks SARN against its targets
+//                    (generalization.h).
 //   sweep            a parameter sweep on one course (--course): the cross product of the values
 //                    of any trial keys and course parameters (--grid, grid.h), N trials per
 //                    point; the labels are the grid's keys.
@@ -36,8 +41,15 @@
 
 namespace sarnwalk::experiment {
 
+// The seeds: an experiment reports the evaluation seeds 1..N. Parameters are tuned on the tuning
+// seeds, kTuningSeedFirst and up (ExperimentParams::tuning runs an experiment on them), which no
+// reported result uses: N stays below kTuningSeedFirst, and the calibration protocol's flat walks
+// are tuning seeds too (calibration.h).
+inline constexpr int kTuningSeedFirst = 1000;
+
 struct ExperimentParams {
   int trials = 10;        // seeds 1..trials per condition (the CLI's default: default_trials)
+  bool tuning = false;    // the tuning seeds kTuningSeedFirst..kTuningSeedFirst+trials-1 instead
   int jobs = 0;           // worker threads, 0 = all cores
   double duration = 0.0;  // s per trial; 0 = the experiment's default
   // trial-parameter overrides for every trial (not fields of the list below): a TOML file and
@@ -59,7 +71,10 @@ struct ExperimentParams {
 
   template <class V>
   void Visit(V& v) {
-    v("trials", trials, {.lo = 1, .hi = 10000, .doc = "trials per condition (seeds 1..N)"});
+    v("trials", trials,
+      {.lo = 1, .hi = kTuningSeedFirst - 1, .doc = "trials per condition (seeds 1..N)"});
+    v("tuning", tuning,
+      {.doc = "run the tuning seeds (1000 and up) instead of the evaluation seeds 1..N"});
     v("jobs", jobs, {.lo = 0, .hi = 1024, .doc = "worker threads (0 = all cores)"});
     v("duration", duration,
       {.unit = "s",
@@ -80,6 +95,16 @@ struct ExperimentParams {
 // value, or for a change of a key that defines the experiment's conditions (course, controller,
 // forward_model, seed, duration, gait, stop_at_goal).
 TrialParams ExperimentTrialDefaults(std::string_view course, const ExperimentParams& params);
+
+// the seeds of an experiment's conditions: 1..N, or with e.tuning the tuning seeds
+// kTuningSeedFirst..kTuningSeedFirst+N-1, N = min(e.trials, at_most).
+std::vector<int> TrialSeeds(const ExperimentParams& e, int at_most = kTuningSeedFirst - 1);
+
+// the adaptive controller with `forward_model` on `course`, seed `seed`, for `duration` s (the
+// experiment's --duration instead if it has one), ending at the goal; from
+// ExperimentTrialDefaults(course, e).
+TrialParams AdaptiveTrial(const std::string& course, const std::string& forward_model, int seed,
+                          double duration, const ExperimentParams& e);
 
 // `condition` (a condition's own course parameters) followed by params.course_params; throws
 // UserError for an override without '=' or of a name that `condition` sets.

@@ -128,7 +128,7 @@ std::vector<SweepTrial> PlanGridSweep(const ExperimentParams& e, const ModelProv
     const bool needs_models =
         p.controller == "adaptive" && p.forward_model != forward_model::kNoForwardModel;
     const auto point_models = needs_models ? models(p.forward_model) : nullptr;
-    for (int seed = 1; seed <= e.trials; ++seed) {
+    for (int seed : TrialSeeds(e)) {
       SweepTrial t;
       t.id = id + "_" + std::to_string(seed);
       t.labels = labels;

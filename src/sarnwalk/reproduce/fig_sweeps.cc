@@ -1,14 +1,16 @@
-// Fig. 9 and the behaviours table: the experiments of experiment/experiments.h (the same trials as
-// `sarnwalk experiment NAME --trials N`, with the forward models trained by the report), counted
-// per condition as successes, falls, time-outs (ran to the end without reaching the goal) and
-// errors (numerical failures) apart, with the 95 % Wilson interval of the success rate and the
-// mean, SD, median and interquartile range of the success times.
+// Fig. 9, the behaviours table, the widest gap and the course families: the experiments of
+// experiment/experiments.h (the same trials as `sarnwalk experiment NAME --trials N`, with the
+// forward models trained by the report), counted per condition as successes, falls, time-outs (ran
+// to the end without reaching the goal) and errors (numerical failures) apart, with the 95 % Wilson
+// interval of the success rate and the mean, SD, median and interquartile range of the success
+// times.
 #include <algorithm>
 #include <cmath>
 
 #include "sarnwalk/experiment/elastic_analysis.h"
 #include "sarnwalk/experiment/experiments.h"
 #include "sarnwalk/experiment/gap_width.h"
+#include "sarnwalk/experiment/generalization.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/reproduce/figures.h"
 #include "sarnwalk/reproduce/stats.h"
@@ -70,10 +72,13 @@ std::string TimeText(const Counts& k) {
                 k.times.size() > 1 ? SampleSd(k.times) : 0.0, Quantile(k.times, 0.5));
 }
 
+// the experiment `name` with `trials` seeds per condition (and `duration` s per trial, 0 = its
+// default), its tables in the figure's folder.
 experiment::ExperimentResult RunNamed(FigureContext& c, const std::string& figure,
-                                      const std::string& name, int trials) {
+                                      const std::string& name, int trials, double duration = 0) {
   experiment::ExperimentParams e;
   e.trials = trials;
+  e.duration = duration;
   e.jobs = c.jobs();
   const experiment::ModelProvider models = [&c](const std::string& kind) { return c.Models(kind); };
   for (const char* kind : {"sarn", "adaptive-neuron"}) c.Models(kind);  // trained before threads
@@ -298,6 +303,50 @@ std::vector<Panel> GapWidthFigure(FigureContext& c) {
   // the control condition walked at 15 cm and at the first width it no longer crosses
   const double wide = std::round((none + experiment::kGapWidthStep) * 100.0) / 100.0;
   return {p, GapControlWalks(c, std::max(wide, 0.17))};
+}
+
+std::vector<Panel> GeneralizationFigure(FigureContext& c) {
+  // 5 seeds per value; `experiment generalization` runs 10. Quick: 1 seed and 30 s per trial, a
+  // check of the plumbing whose rates say nothing (most trials end before their goal)
+  const int trials = c.quick() ? 1 : 5;
+  const auto result =
+      RunNamed(c, "generalization", "generalization", trials, c.quick() ? 30.0 : 0.0);
+  WriteCounts(c, "generalization", Count(result));
+  const nlohmann::json summary = experiment::GeneralizationSummary(result.conditions);
+  Panel p;
+  p.id = "generalization-families";
+  p.title = "every course family swept over its parameter";
+  p.paper =
+      "each behaviour is shown on one course: 15 cm and 11 cm gaps, 8 cm rough terrain at "
+      "elasticity 1, 5 and 10, a 15 cm obstacle, stairs; nothing is said of other sizes";
+  PanelTable t{"SARN against its targets, " + std::to_string(trials) + " seeds per value",
+               {"family", "fixed", "target range", "values under 80 %", "largest dip",
+                "below the control condition at", "targets"},
+               {}};
+  std::string failing;
+  for (const auto& f : summary["families"]) {
+    t.rows.push_back(
+        {f["family"], f["fixed"].dump(),
+         Format("%.2f - %.2f", f["target"][0].get<double>(), f["target"][1].get<double>()),
+         f["failing_values"].dump(), Round(f["largest_dip"].get<double>(), 2),
+         f["below_control_at"].dump(), f["met"].get<bool>() ? "met" : "not met"});
+    if (!f["met"].get<bool>())
+      failing += (failing.empty() ? "" : ", ") + f["family"].get<std::string>();
+  }
+  const int met = summary["families_met"].get<int>(), total = summary["families_total"].get<int>();
+  p.numbers = {{"summary", summary}, {"trials", trials}};
+  p.measured = Format("%d of %d families meet SARN's targets%s%s", met, total,
+                      failing.empty() ? "" : "; not met: ", failing.c_str());
+  p.verdict = FromChecks(met, total);
+  p.reason =
+      "beyond the paper, so the criteria are the project's own targets for SARN in each family: "
+      "at least 80 % success at every value up to the paper's value (the deep gap: up to the "
+      "widest gap SARN crossed in the gap-width experiment; stair risers: up to 0.10 m), no rise "
+      "of more than 20 points from a value to its harder neighbour, never below the control "
+      "condition. All families: reproduced; some: partly";
+  p.images = {"generalization/generalization.png"};
+  p.tables = {std::move(t)};
+  return {p};
 }
 
 }  // namespace sarnwalk::reproduce

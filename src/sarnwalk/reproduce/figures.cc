@@ -18,6 +18,8 @@ const std::vector<FigureEntry>& FigureRegistry() {
        ElasticFigure},
       {"gap-width", "The widest gap: single gaps of 0.10-0.30 m", GapWidthFigure},
       {"behaviours", "Behaviours: every course with and without forward models", BehavioursFigure},
+      {"generalization", "Generalization: every course family over its parameter",
+       GeneralizationFigure},
   };
   return kFigures;
 }

@@ -8,12 +8,14 @@
 //               reservoir seeds), the IP-adapted firing distribution, the adapted time constants
 //   fig4        the readout weights of the right front leg over the training walk
 //   fig5        prediction against contact per gait; the lag of the contact; noise and missing
-//   input fig6        the rough course: contact against prediction, errors, accumulators, frames
+//               input
+//   fig6        the rough course: contact against prediction, errors, accumulators, frames
 //   fig7        the two gaps: accumulated error, backbone and front-leg joints, frames, timing
 //   fig8        the 0.15 m obstacle and the stairs: backbone and range signals, frames
 //   fig9        the elasticity comparison (experiment elastic-terrain)
 //   gap-width   the widest single gap each forward model crosses (experiment gap-width)
 //   behaviours  every course with and without forward models (experiment behaviours)
+//   generalization  every course family over its parameter (experiment generalization)
 #include <string>
 #include <vector>
 
@@ -22,15 +24,16 @@
 
 namespace sarnwalk::reproduce {
 
-std::vector<Panel> ReservoirFigure(FigureContext& context);   // fig3
-std::vector<Panel> WeightsFigure(FigureContext& context);     // fig4
-std::vector<Panel> PredictionFigure(FigureContext& context);  // fig5
-std::vector<Panel> RoughFigure(FigureContext& context);       // fig6
-std::vector<Panel> GapFigure(FigureContext& context);         // fig7
-std::vector<Panel> ClimbFigure(FigureContext& context);       // fig8
-std::vector<Panel> ElasticFigure(FigureContext& context);     // fig9
-std::vector<Panel> GapWidthFigure(FigureContext& context);    // gap-width
-std::vector<Panel> BehavioursFigure(FigureContext& context);  // behaviours
+std::vector<Panel> ReservoirFigure(FigureContext& context);       // fig3
+std::vector<Panel> WeightsFigure(FigureContext& context);         // fig4
+std::vector<Panel> PredictionFigure(FigureContext& context);      // fig5
+std::vector<Panel> RoughFigure(FigureContext& context);           // fig6
+std::vector<Panel> GapFigure(FigureContext& context);             // fig7
+std::vector<Panel> ClimbFigure(FigureContext& context);           // fig8
+std::vector<Panel> ElasticFigure(FigureContext& context);         // fig9
+std::vector<Panel> GapWidthFigure(FigureContext& context);        // gap-width
+std::vector<Panel> BehavioursFigure(FigureContext& context);      // behaviours
+std::vector<Panel> GeneralizationFigure(FigureContext& context);  // generalization
 // the control condition (no forward models) on a single deep gap of the paper's 0.15 m and of
 // `wide` m, seed 1: side-view frames as each pair of legs passes the gap, and how many feet stay on
 // the ground while it does (part of gap-width).

@@ -33,7 +33,7 @@ TEST(CoursesCli, ListsEveryCourseWithParametersUnitsDefaultsAndRanges) {
   EXPECT_EQ(list[1]["params"][3]["unit"], "m");
   EXPECT_DOUBLE_EQ(list[1]["params"][3]["default"].get<double>(), 0.15);
   // what a trial on each course takes unless told otherwise
-  EXPECT_NE(r.out.find("  trial defaults: gait caterpillar, backbone gap\n"), std::string::npos)
+  EXPECT_NE(r.out.find("  trial defaults: gait caterpillar, backbone gap, heading.gain=5\n"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("trial defaults: gait tetrapod, backbone none, reflex.search_ctr_gain=3"),
             std::string::npos);

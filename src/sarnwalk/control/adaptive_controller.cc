@@ -155,6 +155,8 @@ AdaptiveController::AdaptiveController(const ControllerConfig& config)
   Validate(params_.reflex);
   Validate(params_.gap);
   Validate(params_.climb);
+  Validate(params_.heading);
+  hold_heading_ = params_.heading.gain > 0.0 && params_.direction == "forward";
   const LegModels* models = config.forward_models;
   if (models != nullptr && (*models)[0]) {
     const int slot = GaitSlot(config.gait);
@@ -181,6 +183,7 @@ void AdaptiveController::Reset() {
   input_ = ReflexInput{};
   rf_.fill(0.0);
   ctr_.fill(-1.0);
+  heading_ = HeadingState{};
   // settle phase 2 (SettleParams): network and models settle, no command is sent
   for (int t = 0; t < params_.settle.network_ticks; ++t) {
     network_.Step(neural::LegAdaptation{});
@@ -208,6 +211,10 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
   for (int i = 0; i < kNumLegs; ++i) {
     applied.ctr_offset_deg[i] += params_.reflex.stance_ctr;
     applied.fti_offset_deg[i] += params_.reflex.stance_fti;
+  }
+  if (hold_heading_) {
+    const auto [i3, i4] = StepHeading(params_.heading, sensors.body_rpy[2], heading_);
+    network_.SetVrnInputs(i3, i4);
   }
   const MotorCommand& command = network_.Step(applied);
   for (int i = 0; i < kNumLegs; ++i) {

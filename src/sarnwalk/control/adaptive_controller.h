@@ -23,6 +23,8 @@
 //      `settle.reflex_off_ticks`);
 //   2. the network steps with the reflexes' LegAdaptation -> commands and new efference copies;
 //   3. each forward model predicts RF(t) from its new efference copy.
+// With heading.gain > 0 and walking forward, the heading hold (heading.h) sets the VRN inputs from
+// the trunk's yaw before step 2, in both conditions.
 #include <array>
 #include <memory>
 
@@ -84,6 +86,8 @@ class AdaptiveController final : public Controller {
   std::array<double, kNumLegs> ctr_{};  // the last efference copies
   long ticks_ = 0;
   double reflex_gain_ = 1.0;  // Modulate
+  HeadingState heading_;
+  bool hold_heading_ = false;  // heading.gain > 0 and the direction forward
 };
 
 }  // namespace sarnwalk::control

@@ -15,6 +15,7 @@
 
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
+#include "sarnwalk/control/heading.h"
 #include "sarnwalk/control/reflexes.h"
 #include "sarnwalk/control/signals.h"
 #include "sarnwalk/forward_model/forward_model.h"
@@ -70,6 +71,7 @@ struct ControllerConfig {
   ReflexParams reflex;
   GapParams gap;
   ClimbParams climb;
+  HeadingParams heading;
 
   template <class V>
   void Visit(V& v) {

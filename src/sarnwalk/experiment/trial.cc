@@ -25,7 +25,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // what making the controller would refuse, checked without making it: its name and its gait. The
 // rest that the controllers' constructors check is checked with the trial parameters (their
-// ranges and choices: the reflex, gap and climb sections, the backbone mode, the control period);
+// ranges and choices: the reflex, gap, climb and heading sections, the backbone mode, the control period);
 // the walking direction is always forward.
 void CheckController(const std::string& name, const std::string& gait) {
   const auto& controllers = control::ControllerRegistry();
@@ -261,6 +261,7 @@ ResolvedTrial ResolveTrial(const TrialParams& params) {
   c.reflex.backbone = params.backbone == "auto" ? std::string(defaults.backbone) : params.backbone;
   c.gap = params.gap;
   c.climb = params.climb;
+  c.heading = params.heading;
   CheckController(params.controller, c.gait);
   if (t.needs_models()) {
     control::GaitSlot(c.gait);  // throws for a gait the forward models are not trained for

@@ -63,6 +63,7 @@ struct TrialParams {
   control::ReflexParams reflex;
   control::GapParams gap;
   control::ClimbParams climb;
+  control::HeadingParams heading;
   // the trained forward models (not a field: loaded by the caller, see model_cache.h)
   std::shared_ptr<const forward_model::LegModels> models;
 
@@ -108,6 +109,7 @@ struct TrialParams {
     v.Section("reflex", reflex);
     v.Section("gap", gap);
     v.Section("climb", climb);
+    v.Section("heading", heading);
   }
 };
 

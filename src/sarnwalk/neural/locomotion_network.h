@@ -72,6 +72,12 @@ class LocomotionNetwork {
   // changes the gait without resetting the rhythm.
   void SetMi(double mi);
   void SetDirection(Direction direction);
+  // the VRN inputs I3 (left) and I4 (right) directly, each in [-1, 1] (steering between the
+  // directions: control/heading.h); until the next SetDirection or Reset.
+  void SetVrnInputs(double i3, double i4) {
+    i3_ = i3;
+    i4_ = i4;
+  }
 
   // one control tick; returns the 19 motor commands, each in [-1, 1].
   const MotorCommand& Step(const LegAdaptation& adaptation = {});

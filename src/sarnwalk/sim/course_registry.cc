@@ -11,12 +11,20 @@ std::unique_ptr<Course> MakeRoughCourse();     // course_rough.cc
 std::unique_ptr<Course> MakeObstacleCourse();  // course_obstacle.cc
 std::unique_ptr<Course> MakeStairsCourse();    // course_stairs.cc
 
-// Gait and backbone mode: the paper's choice per course (section 4.2).
+// Gait and backbone mode: the paper's choice per course (section 4.2). The courses with a goal line
+// ahead (gap, obstacle, stairs) hold the start heading (control/heading.h, gain 5 per rad): a robot
+// that turns at an edge walks along it and falls in or times out. Chosen on the tuning seeds
+// 1000-1002 (`experiment sweep --tuning --trials 3`, gains 0, 2, 5, 10; SARN successes of 3 with
+// gain 0 and 5): second gap 0.11 m 1 and 3, 0.15 m 1 and 3; stairs 1 and 3; obstacle 0.10 m 1
+// and 3, 0.15 m 3 and 3 (docs/generalization.md). Off on rough ground (its goal is leaving a
+// square on any side) and on flat ground.
 const std::vector<CourseEntry>& CourseRegistry() {
   static const std::vector<CourseEntry> kCourses = {
       {"flat", &MakeFlatCourse, {.gait = "tetrapod", .backbone = "none"}},
       // caterpillar crosses gaps; the backbone tilts over the gap
-      {"gap", &MakeGapCourse, {.gait = "caterpillar", .backbone = "gap"}},
+      {"gap",
+       &MakeGapCourse,
+       {.gait = "caterpillar", .backbone = "gap", .sets = {"heading.gain=5"}}},
       // tetrapod for uneven terrain, no backbone control; and stronger searching: the body often
       // rests on a ridge between plateaus with the legs short of the ground. Measured (`sarnwalk
       // run rough --controller adaptive --duration 300`, seeds 1-20, SARN models): 17 of 20
@@ -30,8 +38,12 @@ const std::vector<CourseEntry>& CourseRegistry() {
         .sets = {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
                  "reflex.search_fti_max=60"}}},
       // slow wave gait and reactive backbone control for climbing
-      {"obstacle", &MakeObstacleCourse, {.gait = "wave", .backbone = "climb"}},
-      {"stairs", &MakeStairsCourse, {.gait = "wave", .backbone = "climb"}},
+      {"obstacle",
+       &MakeObstacleCourse,
+       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
+      {"stairs",
+       &MakeStairsCourse,
+       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
   };
   return kCourses;
 }

@@ -105,8 +105,8 @@ def generalization(folder, result, out="plot.png"):
             x = [v + (k - 1) * spread for v, _ in rows_m]  # apart, so equal rates show
             rate = [c["successes"] / c["trials"] for _, c in rows_m]
             ci = [wilson(c["successes"], c["trials"]) for _, c in rows_m]
-            ax.errorbar(x, rate, yerr=[[r - lo for r, (lo, _) in zip(rate, ci)],
-                                       [hi - r for r, (_, hi) in zip(rate, ci)]],
+            ax.errorbar(x, rate, yerr=[[max(0.0, r - lo) for r, (lo, _) in zip(rate, ci)],
+                                       [max(0.0, hi - r) for r, (_, hi) in zip(rate, ci)]],
                         marker="o", ms=3, capsize=2, lw=1.2, color=MODEL_COLORS.get(model),
                         label=MODEL_NAMES.get(model, model))
         lo, hi = fam["target"]

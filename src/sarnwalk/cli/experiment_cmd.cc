@@ -67,8 +67,9 @@ void Plot(const std::filesystem::path& dir) {
       io::RunProgramQuietly({python, script.string(), fs::absolute(dir).string()}) == 0) {
     std::cerr << "wrote " << (dir / "plot.png").string() << "\n";
   } else {
-    std::cerr << "no plot: needs python3 with matplotlib (python3-matplotlib) and "
-                 "tools/plot_experiment.py\n";
+    std::cerr << "no plot: " << python << " tools/plot_experiment.py " << dir.string()
+              << " did not succeed (it needs python3 with matplotlib, python3-matplotlib; run it "
+                 "to see why)\n";
   }
 }
 

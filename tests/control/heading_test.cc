@@ -6,13 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "sarnwalk/neural/locomotion_network.h"
 
 namespace sarnwalk::control {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 TEST(Heading, WrapsIntoMinusPiToPi) {
   EXPECT_DOUBLE_EQ(WrapAngle(0.3), 0.3);

@@ -120,6 +120,9 @@ TEST(GeneralizationExperiment, SummaryChecksTheTargets) {
   EXPECT_TRUE(stairs["largest_dip_at"].is_null());
   EXPECT_EQ(s["families_met"], 0);
   EXPECT_EQ(s["families_total"], 2);
+  ConditionSummary unlabelled = cells.front();
+  unlabelled.labels.erase(unlabelled.labels.begin());  // no "family"
+  EXPECT_THROW(GeneralizationSummary({unlabelled}), std::invalid_argument);
 }
 
 // a family that meets everything; a dip of 0.3 fails it; the friction family has no direction,

@@ -12,11 +12,13 @@
 // psi is the trunk's yaw (SensorFrame::body_rpy; on the robot a gyro's integral), psi_0 the yaw at
 // the first walking tick. Why: a front leg that loses the ground first (a gap edge or a step met
 // at an angle) searches and elevates before the other, the two sides push unequally and the robot
-// turns further towards the edge; without a hold it can end up walking along a gap or a stair and
-// fall in sideways or time out. The same hold acts with and without forward models.
+// turns further towards the edge; without a hold it can end up walking along a gap and fall in
+// sideways, or walk off the side of a flight of stairs and time out. The same hold acts with and
+// without forward models.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace sarnwalk::control {
 
@@ -43,9 +45,9 @@ struct HeadingState {
 
 // the angle wrapped into (-pi, pi].
 inline double WrapAngle(double a) {
-  constexpr double kPi = 3.14159265358979323846;
-  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
-  return a <= -kPi ? a + 2.0 * kPi : a;
+  using std::numbers::pi;
+  a = std::remainder(a, 2.0 * pi);  // [-pi, pi]
+  return a <= -pi ? a + 2.0 * pi : a;
 }
 
 // one tick: the VRN inputs {I3, I4} for the trunk's yaw `psi` (the first call sets psi_0).

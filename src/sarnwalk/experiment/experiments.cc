@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/names.h"
@@ -188,6 +189,13 @@ std::vector<ConditionSummary> Summarize(const std::vector<std::string>& group_by
 }
 
 }  // namespace
+
+const std::string& ConditionSummary::label(std::string_view key) const {
+  for (const auto& [k, v] : labels) {
+    if (k == key) return v;
+  }
+  throw std::invalid_argument("a condition without the label '" + std::string(key) + "'");
+}
 
 std::vector<int> TrialSeeds(const ExperimentParams& e, int at_most) {
   const int first = e.tuning ? kTuningSeedFirst : 1;

@@ -34,6 +34,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sarnwalk/experiment/sweep.h"
@@ -120,6 +121,9 @@ struct ConditionSummary {
   int errors = 0;          // trials that ended with status "error" or "unstable"
   double mean_time_s = 0;  // mean success time over successful trials (NaN if none)
   double sd_time_s = 0;    // sample standard deviation (NaN if fewer than 2)
+
+  // the value of label `key`; throws std::invalid_argument if the condition has none.
+  const std::string& label(std::string_view key) const;
 };
 
 struct ExperimentResult {

@@ -1,19 +1,11 @@
 #include "sarnwalk/experiment/gap_width.h"
 
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace sarnwalk::experiment {
 namespace {
-
-const std::string& Label(const ConditionSummary& c, const char* key) {
-  for (const auto& [k, v] : c.labels) {
-    if (k == key) return v;
-  }
-  throw std::invalid_argument(std::string("GapWidthSummary: a condition without '") + key + "'");
-}
 
 // one kind's widest crossed width and whether all narrower ones were crossed too; `rows` are
 // (width, crossed) pairs sorted by width.
@@ -44,9 +36,9 @@ nlohmann::json GapWidthSummary(const std::vector<ConditionSummary>& conditions) 
   std::vector<std::string> kinds;
   std::map<std::string, std::map<double, bool>> crossed;  // kind -> width -> crossed
   for (const ConditionSummary& c : conditions) {
-    const std::string& kind = Label(c, "forward_model");
+    const std::string& kind = c.label("forward_model");
     if (!crossed.count(kind)) kinds.push_back(kind);
-    crossed[kind][std::stod(Label(c, "width"))] =
+    crossed[kind][std::stod(c.label("width"))] =
         c.trials > 0 && c.successes >= kGapCrossedShare * c.trials;
   }
   nlohmann::json models = nlohmann::json::array();

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <stdexcept>
 
 #include "sarnwalk/forward_model/registry.h"
 
@@ -32,14 +31,6 @@ CourseFamily Rough(std::string_view name, std::string_view elasticity) {
           .target_hi = 0.08,
           .harder = +1,
           .duration = 300};
-}
-
-const std::string& Label(const ConditionSummary& c, const char* key) {
-  for (const auto& [k, v] : c.labels) {
-    if (k == key) return v;
-  }
-  throw std::invalid_argument(std::string("GeneralizationSummary: a condition without '") + key +
-                              "'");
 }
 
 // a family's checks from its SARN and control rates by value.
@@ -191,7 +182,7 @@ nlohmann::json GeneralizationSummary(const std::vector<ConditionSummary>& condit
   // family -> forward model -> value -> success rate
   std::map<std::string, std::map<std::string, std::map<double, double>>> rates;
   for (const ConditionSummary& c : conditions) {
-    rates[Label(c, "family")][Label(c, "forward_model")][std::stod(Label(c, "value"))] =
+    rates[c.label("family")][c.label("forward_model")][std::stod(c.label("value"))] =
         c.trials > 0 ? static_cast<double>(c.successes) / c.trials : 0.0;
   }
   nlohmann::json families = nlohmann::json::array();

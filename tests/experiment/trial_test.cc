@@ -75,13 +75,36 @@ TEST(Trial, SuccessAndTraverseTimeWhenTheGoalIsCrossed) {
   EXPECT_TRUE(std::isnan(far.traverse_time_s));
 }
 
+// open loop against a 0.20 m face: the robot walks up to it in a few seconds and stands there; a
+// 10 s stall time ends the trial long before its 60 s, neither a fall nor a success.
+TEST(Trial, ARobotStuckAtAFaceEndsAtTheStallTime) {
+  TrialParams p;
+  p.course = "obstacle";
+  p.course_params = {"height=0.2", "distance=0.3"};
+  p.gait = "tripod";
+  p.duration = 60.0;
+  p.stall_time = 10.0;
+  const TrialResult r = RunTrial(p, RobotXml());
+  EXPECT_EQ(r.reason, "stalled: no progress of 0.02 m for 10 s");
+  EXPECT_FALSE(r.fell);
+  EXPECT_FALSE(r.success);
+  EXPECT_GT(r.sim_time_s, 10.0);
+  EXPECT_LT(r.sim_time_s, 30.0);
+  p.stall_time = 0.0;
+  const TrialResult whole = RunTrial(p, RobotXml());
+  EXPECT_EQ(whole.reason, "");
+  EXPECT_NEAR(whole.sim_time_s, 60.0, 0.05);
+  EXPECT_LT(whole.distance_m - r.distance_m, 0.02);  // no further in the 30 s more
+}
+
 TEST(Trial, CourseDefaultsAreDefaultsThatAConfigOverrides) {
   const TrialParams rough = TrialDefaultsFor("rough");
   EXPECT_EQ(rough.course, "rough");
   EXPECT_EQ(rough.reflex.dead_band.search_ctr_gain, 3.0);
   EXPECT_EQ(rough.reflex.dead_band.search_fti_max, 60.0);
   const TrialParams stairs = TrialDefaultsFor("stairs");
-  EXPECT_EQ(stairs.reflex.dead_band.search_ctr_gain, control::ReflexParams{}.dead_band.search_ctr_gain);
+  EXPECT_EQ(stairs.reflex.dead_band.search_ctr_gain,
+            control::ReflexParams{}.dead_band.search_ctr_gain);
   TrialParams mine = TrialDefaultsFor("rough");
   io::Configure(mine, {}, {"reflex.search_ctr_gain=1.5"});
   EXPECT_EQ(mine.reflex.dead_band.search_ctr_gain, 1.5);
@@ -158,9 +181,8 @@ TEST(Trial, ForwardModelsAreCheckedBeforeTheyAreThereAndWhenTheyCome) {
   EXPECT_THAT(testing::ErrorOf([&] { later.UseModels(UntrainedAdaptiveNeurons()); }),
               ::testing::HasSubstr("of kind 'adaptive-neuron', but --forward-model is 'sarn'"));
   p.gait = "tripod";
-  EXPECT_THAT(
-      testing::ErrorOf([&] { ResolveTrial(p); }),
-      ::testing::HasSubstr("trained for wave, tetrapod, caterpillar, got gait 'tripod'"));
+  EXPECT_THAT(testing::ErrorOf([&] { ResolveTrial(p); }),
+              ::testing::HasSubstr("trained for wave, tetrapod, caterpillar, got gait 'tripod'"));
   p.gait = "";
   p.forward_model = "adaptive-neuron";
   ResolvedTrial t = ResolveTrial(p);

@@ -25,8 +25,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // what making the controller would refuse, checked without making it: its name and its gait. The
 // rest that the controllers' constructors check is checked with the trial parameters (their
-// ranges and choices: the reflex, gap, climb and heading sections, the backbone mode, the control period);
-// the walking direction is always forward.
+// ranges and choices: the reflex, gap, climb and heading sections, the backbone mode, the control
+// period); the walking direction is always forward.
 void CheckController(const std::string& name, const std::string& gait) {
   const auto& controllers = control::ControllerRegistry();
   if (std::none_of(controllers.begin(), controllers.end(),
@@ -146,6 +146,7 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
       frame_(sim_.Reset()),  // a new controller is already reset (control/controller.h)
       metrics_(frame_),
       fall_(p_.fall_tilt_deg, p_.fall_drop, frame_.body_position[2], world_.drop_allowance),
+      stall_(p_.stall_time, p_.stall_progress, world_, frame_),
       rows_(p_.record_series || hooks_.on_row) {
   r_.goal_x_m = world_.goal_x;
   r_.traverse_time_s = kNaN;
@@ -207,6 +208,12 @@ bool TrialRun::Advance(const MotorCommand& command) {
     r_.success = true;
     r_.traverse_time_s = frame_.time;
     if (p_.stop_at_goal) return false;
+  }
+  if (!r_.success) {
+    if (std::string stall = stall_.Check(frame_); !stall.empty()) {
+      r_.reason = std::move(stall);
+      return false;
+    }
   }
   return true;
 }

@@ -11,7 +11,7 @@
 // sweep and the CLI work on that one resolved trial.
 //
 // Each tick: the controller's command, one simulation step, the metrics (trial_metrics.h), then
-// the fall rule and the goal rule (trial_rules.h, where they are defined).
+// the fall rule, the goal rule and the stall rule (trial_rules.h, where they are defined).
 //
 // The start pose: the course's start, moved back along its heading by a distance drawn uniformly
 // from [0, start_shift] and turned by an angle drawn uniformly from +-start_yaw_spread (own
@@ -54,6 +54,8 @@ struct TrialParams {
   bool stop_at_goal = false;               // end the trial when the goal line is crossed
   double fall_tilt_deg = 60.0;             // deg, |roll| or |pitch| beyond it is a fall
   double fall_drop = 0.07;                 // m, body drop below its start height that is a fall
+  double stall_time = 0.0;                 // s without progress that ends the trial; 0 = never
+  double stall_progress = 0.02;            // m, the least gain that counts as progress
   sim::SimParams sim;                      // physics timing
   // the adaptive controller (control/adaptive_controller.h)
   // a kind of forward_model/registry.h, or none (the control condition)
@@ -98,6 +100,18 @@ struct TrialParams {
        .lo = 0.01,
        .hi = 10.0,
        .doc = "body drop below its start height that counts as a fall"});
+    v("stall_time", stall_time,
+      {.unit = "s",
+       .lo = 0.0,
+       .hi = 3600.0,
+       .doc = "a trial without progress toward the goal (or up) for this long ends as a "
+              "time-out; 0 = never"});
+    v("stall_progress", stall_progress,
+      {.unit = "m",
+       .lo = 0.0,
+       .hi = 1.0,
+       .lo_open = true,
+       .doc = "the least gain toward the goal or in height that counts as progress"});
     v.Section("sim", sim);
     v("forward_model", forward_model,
       {.doc = "forward model of the adaptive controller",
@@ -196,6 +210,7 @@ class TrialRun {
   SensorFrame frame_;
   TrialMetrics metrics_;
   const FallRule fall_;
+  StallRule stall_;
   TrialResult r_;
   const bool rows_;  // the series' rows are computed (kept, or given to hooks_.on_row)
   std::vector<std::string> columns_;

@@ -55,7 +55,7 @@ TEST(GeneralizationExperiment, PlansEveryFamilyValueKindAndSeed) {
   EXPECT_EQ(first.params.course_params, (std::vector<std::string>{"height=0.04"}));
   EXPECT_EQ(first.params.duration, 300.0);
   EXPECT_TRUE(first.params.stop_at_goal);
-  EXPECT_EQ(first.params.stall_time, kGeneralizationStall);
+  EXPECT_EQ(first.params.stall_time, 0.0);  // no stall rule (docs/generalization.md)
   EXPECT_EQ(plan[2].labels.at("forward_model"), "adaptive-neuron");
   EXPECT_EQ(plan[5].labels.at("forward_model"), "none");
   EXPECT_EQ(plan[5].params.seed, 2u);
@@ -72,7 +72,7 @@ TEST(GeneralizationExperiment, PlansEveryFamilyValueKindAndSeed) {
                 (std::vector<std::string>{"elasticity=7.5", "max_height=" + t.labels.at("value")}));
     }
   }
-  // a stall time of the configuration replaces the experiment's
+  // a stall time of the configuration reaches every trial
   p.sets = {"stall_time=400"};
   EXPECT_EQ(FindExperiment("generalization").plan(p, kNoModels).back().params.stall_time, 400.0);
   p.sets.clear();

@@ -168,9 +168,6 @@ std::vector<SweepTrial> PlanGeneralization(const ExperimentParams& e, const Mode
           t.id = std::string(f.name) + "_" + value + "_" + fm + "_" + std::to_string(seed);
           t.labels = {{"family", std::string(f.name)}, {"value", value}, {"forward_model", fm}};
           t.params = AdaptiveTrial(std::string(f.course), fm, seed, f.duration, e);
-          if (t.params.stall_time == TrialParams{}.stall_time) {
-            t.params.stall_time = kGeneralizationStall;
-          }
           if (fm != forward_model::kNoForwardModel) t.params.models = models(fm);
           t.params.course_params = course_params;
           out.push_back(std::move(t));

@@ -26,12 +26,6 @@
 //   below_control  the values where SARN's rate is below the control condition's
 // A family meets its targets when all three hold.
 //
-// Stalls: a trial that makes no progress toward the goal or up for kGeneralizationStall s ends as
-// a time-out (trial_rules.h, the stall rule; `--set stall_time=S` sets another). The longest
-// standstill before a success on the tuning seeds 1000-1009 (SARN, obstacle 0.12 and 0.15 m,
-// stairs riser 0.08 m and tread 0.40 m) was 145 s; most failures stand still from the first
-// 20 s, and end at 170 s instead of 300 or 400 s.
-//
 // Seeds: the trials run seeds 1..N, the evaluation seeds. The controller's parameters are tuned on
 // the tuning seeds (--tuning: kTuningSeedFirst and up, experiments.h), which no experiment reports
 // (docs/generalization.md).
@@ -49,8 +43,6 @@ inline constexpr double kFamilyLargestDip = 0.2;  // largest allowed drop to the
 // the widest single deep gap SARN crossed in at least 80 % of its trials in the gap-width
 // experiment (10 seeds per width: 0.22 m; README, the gap comparison)
 inline constexpr double kGapTarget = 0.22;  // m
-// s without progress that ends a trial (unless the configuration sets stall_time)
-inline constexpr double kGeneralizationStall = 150.0;
 
 struct CourseFamily {
   std::string_view name;                // the label "family"

@@ -18,7 +18,7 @@ using testing::RunCli;
 TEST(CoursesCli, ListsEveryCourseWithParametersUnitsDefaultsAndRanges) {
   auto r = RunCli("courses");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"flat:", "gap:", "rough:", "obstacle:", "stairs:"}) {
+  for (const char* name : {"flat:", "gap:", "rough:", "obstacle:", "stairs:", "mixed:"}) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
   }
   EXPECT_NE(r.out.find("width       0.15 m        [0, 0.5] m"), std::string::npos) << r.out;
@@ -27,19 +27,22 @@ TEST(CoursesCli, ListsEveryCourseWithParametersUnitsDefaultsAndRanges) {
   auto j = RunCli("courses --format json");
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const auto list = nlohmann::json::parse(j.out);
-  ASSERT_EQ(list.size(), 5u);
+  ASSERT_EQ(list.size(), 6u);
   EXPECT_EQ(list[1]["name"], "gap");
   EXPECT_EQ(list[1]["params"][3]["name"], "width");
   EXPECT_EQ(list[1]["params"][3]["unit"], "m");
   EXPECT_DOUBLE_EQ(list[1]["params"][3]["default"].get<double>(), 0.15);
   // what a trial on each course takes unless told otherwise
-  EXPECT_NE(r.out.find("  trial defaults: gait caterpillar, backbone gap, heading.gain=5\n"), std::string::npos)
+  EXPECT_NE(r.out.find("  trial defaults: gait caterpillar, backbone gap, heading.gain=5\n"),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("trial defaults: gait tetrapod, backbone none, reflex.search_ctr_gain=3"),
             std::string::npos);
   EXPECT_EQ(list[4]["trial_defaults"]["gait"], "wave");
   EXPECT_EQ(list[4]["trial_defaults"]["backbone"], "climb");
   EXPECT_EQ(list[2]["trial_defaults"]["sets"].size(), 4u);
+  EXPECT_EQ(list[5]["name"], "mixed");
+  EXPECT_NE(r.out.find("order           seeded"), std::string::npos) << r.out;
 }
 
 TEST(RunCli, PrintsTheJsonSummary) {

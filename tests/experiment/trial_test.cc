@@ -146,6 +146,17 @@ TEST(Trial, ResolvedTrialTakesTheCoursesGaitAndBackboneUnlessNamed) {
   for (const auto& [key, value] : result.items()) {
     EXPECT_EQ(j.at(key), value) << key;
   }
+  EXPECT_FALSE(j.contains("course_sections"));  // a single-kind course
+  // the mixed course lists its sections as the seed drew them
+  TrialParams mixed = TrialDefaultsFor("mixed");
+  mixed.seed = 3;
+  mixed.course_params = {"order=stairs,gap,rough,obstacle"};
+  const auto m = nlohmann::json::parse(SummaryJson(ResolveTrial(mixed), TrialResult{}));
+  ASSERT_EQ(m["course_sections"].size(), 9u);
+  EXPECT_EQ(m["course_sections"][1]["kind"], "stairs");
+  EXPECT_EQ(m["course_sections"][3]["kind"], "gap");
+  EXPECT_DOUBLE_EQ(m["course_sections"][3]["x0"].get<double>(),
+                   m["course_sections"][2]["x1"].get<double>());
 }
 
 // what ResolveTrial accepts, every controller of the registry can be made with (ResolveTrial

@@ -87,7 +87,7 @@ def test_bad_course_and_course_parameter():
 
 def test_courses_and_experiments_listed():
     names = [c["name"] for c in sarnwalk.courses()]
-    assert names == ["flat", "gap", "rough", "obstacle", "stairs"]
+    assert names == ["flat", "gap", "rough", "obstacle", "stairs", "mixed"]
     gap = next(c for c in sarnwalk.courses() if c["name"] == "gap")
     assert any(p["path"] == "width" for p in gap["params"])
     assert {e["name"] for e in sarnwalk.experiments()} >= {"behaviours", "elastic-terrain",

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "sarnwalk/common/error.h"
@@ -72,7 +74,7 @@ TEST(CourseRegistry, ListsEveryCourseOnceAndEachCompiles) {
     EXPECT_NO_THROW(FindField(fields, "elasticity"));
     EXPECT_NO_THROW(FindField(fields, "friction"));
   }
-  EXPECT_THAT(names, ::testing::ElementsAre("flat", "gap", "rough", "obstacle", "stairs"));
+  EXPECT_THAT(names, ::testing::ElementsAre("flat", "gap", "rough", "obstacle", "stairs", "mixed"));
 }
 
 TEST(CourseRegistry, UnknownCourseListsTheValidOnes) {
@@ -81,7 +83,7 @@ TEST(CourseRegistry, UnknownCourseListsTheValidOnes) {
     FAIL();
   } catch (const UserError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("swamp"));
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("flat, gap, rough, obstacle, stairs"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("flat, gap, rough, obstacle, stairs, mixed"));
   }
 }
 
@@ -265,6 +267,106 @@ TEST(RoughCourse, SeededReproducibleAndMaxHeightSettable) {
   for (double x = -1.5; x < 1.5; x += 0.02) highest = std::max(highest, p.Height(x, 0.7));
   EXPECT_LE(highest, 0.03 + 1e-9);
   EXPECT_GT(highest, 0.0);
+}
+
+// the mixed course in a fixed order: each section where CourseWorld::sections says, with its drawn
+// dimension in its range, probed along the strip's centre line.
+TEST(MixedCourse, SectionsLieWhereListedWithTheirDrawnDimensions) {
+  const double level = 0.40;
+  const CourseWorld w = Build("mixed", {"order=rough,gap,obstacle,stairs"}, 5);
+  ASSERT_EQ(w.sections.size(), 9u);
+  const char* kinds[] = {"flat",     "rough", "flat",   "gap", "flat",
+                         "obstacle", "flat",  "stairs", "flat"};
+  for (size_t i = 0; i < w.sections.size(); ++i) {
+    EXPECT_EQ(w.sections[i].kind, kinds[i]) << i;
+    if (i > 0) {
+      EXPECT_DOUBLE_EQ(w.sections[i].x0, w.sections[i - 1].x1) << i;
+    }
+  }
+  const TerrainSection &rough = w.sections[1], &gap = w.sections[3], &obstacle = w.sections[5],
+                       &stairs = w.sections[7];
+  EXPECT_DOUBLE_EQ(w.sections[0].x0, 0.0);
+  EXPECT_DOUBLE_EQ(w.sections[0].x1, 0.8);  // the approach
+  EXPECT_NEAR(rough.x1 - rough.x0, 1.5, 1e-12);
+  EXPECT_GE(rough.size, 0.02);
+  EXPECT_LE(rough.size, 0.06);
+  EXPECT_GE(gap.size, 0.08);
+  EXPECT_LE(gap.size, 0.15);
+  EXPECT_GE(obstacle.size, 0.04);
+  EXPECT_LE(obstacle.size, 0.10);
+  EXPECT_GE(stairs.size, 0.04);
+  EXPECT_LE(stairs.size, 0.08);
+  EXPECT_EQ(SectionAt(w, 0.5 * (gap.x0 + gap.x1)), &gap);
+  EXPECT_EQ(SectionAt(w, -0.5), nullptr);
+
+  const Probe p(w);
+  EXPECT_NEAR(p.Height(0.4), level, 1e-9);
+  double lowest = 1.0, highest = 0.0;  // the rough patch on top of the strip
+  for (double x = rough.x0; x < rough.x1; x += 0.01) {
+    lowest = std::min(lowest, p.Height(x, 0.3));
+    highest = std::max(highest, p.Height(x, 0.3));
+  }
+  EXPECT_NEAR(lowest, level, 1e-6);
+  EXPECT_LE(highest, level + rough.size + 1e-6);
+  EXPECT_GT(highest, level);
+  // the gap goes down to the floor and is as wide as drawn
+  const auto low = LowIntervals(p, gap.x0 - 0.1, gap.x1 + 0.1, 0.2, kDx);
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_NEAR(low[0].first, gap.x0, 2 * kDx);
+  EXPECT_NEAR(low[0].second - low[0].first, gap.size, 2 * kDx);
+  EXPECT_NEAR(p.Height(0.5 * (gap.x0 + gap.x1)), 0.0, 1e-9);
+  // the obstacle, then the old level again
+  EXPECT_NEAR(p.Height(0.5 * (obstacle.x0 + obstacle.x1)), level + obstacle.size, 1e-9);
+  EXPECT_NEAR(p.Height(obstacle.x1 + 0.1), level, 1e-9);
+  // three stairs of 0.43 m, then the strip goes on at the top, where the goal is
+  EXPECT_NEAR(stairs.x1 - stairs.x0, 3 * 0.43, 1e-9);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(p.Height(stairs.x0 + (k + 0.5) * 0.43), level + (k + 1) * stairs.size, 1e-9) << k;
+  }
+  const double top = level + 3 * stairs.size;
+  EXPECT_DOUBLE_EQ(w.sections.back().level, top);
+  EXPECT_NEAR(p.Height(w.goal_x), top, 1e-9);
+  EXPECT_DOUBLE_EQ(w.goal_x, stairs.x1 + 0.5);
+  EXPECT_TRUE(ReachedGoal(w, w.goal_x, 0.0, top + kWalkingBodyZ));
+  EXPECT_FALSE(ReachedGoal(w, w.goal_x, 0.0, level + kWalkingBodyZ));  // beside the strip, low
+  // off the strip's side: the floor
+  EXPECT_NEAR(p.Height(0.4, 2.1), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(w.ground_z, level);
+}
+
+// seeded: every order equally likely (each kind seen at each place over 48 seeds), the same seed
+// the same course, and the dimensions drawn per seed.
+TEST(MixedCourse, TheSeedDrawsTheOrderAndTheDimensions) {
+  std::set<std::string> seen;  // "place:kind"
+  std::set<double> gaps;
+  for (std::uint64_t seed = 1; seed <= 48; ++seed) {
+    const CourseWorld w = Build("mixed", {}, seed);
+    ASSERT_EQ(w.sections.size(), 9u);
+    for (int place = 0; place < 4; ++place) {
+      seen.insert(std::to_string(place) + ":" + w.sections[2 * place + 1].kind);
+      if (w.sections[2 * place + 1].kind == "gap") gaps.insert(w.sections[2 * place + 1].size);
+    }
+  }
+  EXPECT_EQ(seen.size(), 16u);
+  EXPECT_EQ(gaps.size(), 48u);
+  const CourseWorld a = Build("mixed", {}, 7), b = Build("mixed", {}, 7);
+  EXPECT_EQ(a.worldbody_xml, b.worldbody_xml);
+  EXPECT_EQ(a.heightfields[0].data, b.heightfields[0].data);
+  EXPECT_NE(a.worldbody_xml, Build("mixed", {}, 8).worldbody_xml);
+}
+
+TEST(MixedCourse, ABadOrderOrAnEmptyRangeIsAClearError) {
+  for (const char* order :
+       {"order=rough,gap,gap,stairs", "order=rough,gap", "order=rough,gap,obstacle,stairs,rough",
+        "order=hills,gap,obstacle,stairs"}) {
+    EXPECT_THAT(testing::ErrorOf([&] { MakeCourse("mixed", {order}); }),
+                ::testing::HasSubstr("rough, gap, obstacle and stairs, each once"))
+        << order;
+  }
+  EXPECT_THAT(testing::ErrorOf([&] {
+                MakeCourse("mixed", {"gap_lo=0.2", "gap_hi=0.1"});
+              }),
+              ::testing::HasSubstr("gap_lo 0.2 is above gap_hi 0.1"));
 }
 
 TEST(Heightfields, AMissingOrMisSizedFieldIsAClearError) {

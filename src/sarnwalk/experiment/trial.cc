@@ -328,6 +328,15 @@ std::string SummaryJson(const ResolvedTrial& trial, const TrialResult& result) {
   nlohmann::json j = ResultJson(result);
   j["course"] = p.course;
   j["course_params"] = io::ToJson(trial.course->Fields());
+  // the stretches of a mixed course, as the trial's seed drew them
+  if (const sim::CourseWorld world = trial.course->Build(p.seed); !world.sections.empty()) {
+    nlohmann::json sections = nlohmann::json::array();
+    for (const sim::TerrainSection& s : world.sections) {
+      sections.push_back(
+          {{"kind", s.kind}, {"x0", s.x0}, {"x1", s.x1}, {"size", s.size}, {"level", s.level}});
+    }
+    j["course_sections"] = std::move(sections);
+  }
   j["provenance"] = Provenance();
   TrialParams listed = p;
   j["trial_params"] = io::ToJson(Flatten(listed));  // every key of `run --show-config`

@@ -10,6 +10,7 @@ std::unique_ptr<Course> MakeGapCourse();       // course_gap.cc
 std::unique_ptr<Course> MakeRoughCourse();     // course_rough.cc
 std::unique_ptr<Course> MakeObstacleCourse();  // course_obstacle.cc
 std::unique_ptr<Course> MakeStairsCourse();    // course_stairs.cc
+std::unique_ptr<Course> MakeMixedCourse();     // course_mixed.cc
 
 // Gait and backbone mode: the paper's choice per course (section 4.2). The courses with a goal line
 // ahead (gap, obstacle, stairs) hold the start heading (control/heading.h, gain 5 per rad): a robot
@@ -43,6 +44,11 @@ const std::vector<CourseEntry>& CourseRegistry() {
        {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
       {"stairs",
        &MakeStairsCourse,
+       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
+      // every kind of terrain in one run: no gait suits them all; the slow climbing one is the
+      // default (docs/mixed.md measures each gait with each backbone mode on it)
+      {"mixed",
+       &MakeMixedCourse,
        {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
   };
   return kCourses;

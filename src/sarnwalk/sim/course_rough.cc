@@ -1,38 +1,24 @@
 // rough: seeded undulating terrain in the style of the rough6 terrain of the original LPZRobots
-// simulation of AMOS II (a 128 x 128 height image): a heightfield on a grid of `cell` (7.87 cm
-// there) whose vertices lie on four levels, 0 / 0.29 / 0.51 / 1.0 of `max_height`, covering
-// 38 / 9 / 29 / 24 % of the area, in irregular plateaus about `plateau` across (0.5 m there).
-// MuJoCo triangulates the heightfield between vertices, so neighbouring plateaus meet in one-cell
-// ramps, as in the original trimesh. As in the original rough-terrain simulation (a 3 x 3 m
-// terrain centred on the robot), the patch is a square of side `size` centred on the start, and a
-// trial succeeds when the robot leaves it onto the flat floor around it, on any side
-// (CourseWorld::exit_half_size), at least `goal_after` beyond the patch's border; the goal line
-// ahead is at the same distance. The robot starts standing on a plateau: one seed is at the start,
-// and the vertices within `start_pad` of it take its level. The patch's border vertices are at 0
-// (ramps down to the floor).
-//
-// Plateaus: seed points are placed uniformly at random over the patch, one per plateau^2 of area,
-// each with a level drawn by the shares above; every vertex takes the level of its nearest seed
-// (a Voronoi partition).
-#include <algorithm>
-#include <array>
-#include <cmath>
+// simulation of AMOS II (a 128 x 128 height image): rough6-style plateaus (plateaus.h: four
+// levels of `max_height` in plateaus about `plateau` across, 0.5 m there) on a grid of `cell`
+// (7.87 cm there). As in the original rough-terrain simulation (a 3 x 3 m terrain centred on the
+// robot), the patch is a square of side `size` centred on the start, and a trial succeeds when the
+// robot leaves it onto the flat floor around it, on any side (CourseWorld::exit_half_size), at
+// least `goal_after` beyond the patch's border; the goal line ahead is at the same distance. The
+// robot starts standing on a plateau: the first plateau seed is at the start, and the vertices
+// within `start_pad` of it take its level. The patch's border vertices are at 0 (ramps down to the
+// floor).
 #include <cstdint>
-#include <limits>
 #include <string>
 #include <utility>
-#include <vector>
 
 #include "sarnwalk/common/rng.h"
 #include "sarnwalk/sim/course.h"
+#include "sarnwalk/sim/plateaus.h"
 #include "sarnwalk/sim/terrain.h"
 
 namespace sarnwalk::sim {
 namespace {
-
-// the rough6 levels (fractions of max_height) and their area shares.
-constexpr std::array<double, 4> kLevels = {0.0, 0.29, 0.51, 1.0};
-constexpr std::array<double, 4> kShares = {0.38, 0.09, 0.29, 0.24};
 
 struct RoughParams {
   GroundParams ground;
@@ -73,64 +59,27 @@ struct RoughParams {
   }
 };
 
-int DrawLevel(Rng& rng) {
-  double u = rng.Uniform();
-  for (size_t k = 0; k + 1 < kShares.size(); ++k) {
-    if (u < kShares[k]) return static_cast<int>(k);
-    u -= kShares[k];
-  }
-  return static_cast<int>(kShares.size()) - 1;
-}
-
 CourseWorld BuildRough(const RoughParams& p, std::uint64_t seed) {
   Rng rng(seed);
-  const int n = std::max(3, static_cast<int>(p.size / p.cell + 0.5) + 1);  // vertices per side
-  const int nseeds = std::max(1, static_cast<int>(p.size * p.size / (p.plateau * p.plateau) + 0.5));
-  struct Seed {
-    double x, y;
-    int level;
-  };
-  // the first seed is the start plateau, under the robot
-  std::vector<Seed> seeds(static_cast<size_t>(nseeds));
-  for (auto& s : seeds) {
-    s.x = rng.Uniform(-0.5 * p.size, 0.5 * p.size);
-    s.y = rng.Uniform(-0.5 * p.size, 0.5 * p.size);
-    s.level = DrawLevel(rng);
-  }
-  seeds[0].x = seeds[0].y = 0.0;
-  const double start_level = kLevels[seeds[0].level];
-  // vertex heights as fractions of max_height; rows run along y from -size/2 (MuJoCo's row 0),
-  // columns along x; the robot starts at the centre
-  HeightfieldData field{.name = "rough_field", .nrow = n, .ncol = n, .data = {}};
-  std::vector<float>& z = field.data;
-  z.assign(static_cast<size_t>(n * n), 0.0f);
-  for (int r = 1; r + 1 < n; ++r) {
-    for (int c = 1; c + 1 < n; ++c) {
-      const double x = p.size * (static_cast<double>(c) / (n - 1) - 0.5);
-      const double y = p.size * (static_cast<double>(r) / (n - 1) - 0.5);
-      if (std::abs(x) <= p.start_pad && std::abs(y) <= p.start_pad) {
-        z[r * n + c] = static_cast<float>(start_level);  // the robot starts on one plateau
-        continue;
-      }
-      double best = std::numeric_limits<double>::infinity();
-      int level = 0;
-      for (const auto& s : seeds) {
-        const double d = (s.x - x) * (s.x - x) + (s.y - y) * (s.y - y);
-        if (d < best) best = d, level = s.level;
-      }
-      z[r * n + c] = static_cast<float>(kLevels[level]);
-    }
-  }
+  // the robot starts at the centre, on the first plateau
+  PlateauField plateaus = MakePlateauField("rough_field",
+                                           {.size_x = p.size,
+                                            .size_y = p.size,
+                                            .cell = p.cell,
+                                            .plateau = p.plateau,
+                                            .pad = p.start_pad},
+                                           rng);
+  const int n = plateaus.field.ncol;
   CourseWorld w;
   w.asset_xml = TerrainAssets();
   w.worldbody_xml = FloorPlane(p.ground);
   if (p.max_height > 0.0) {
-    w.heightfields.push_back(std::move(field));
+    w.heightfields.push_back(std::move(plateaus.field));
     w.asset_xml +=
         TerrainHeightfieldAsset("rough_field", n, n, 0.5 * p.size, 0.5 * p.size, p.max_height);
-    w.worldbody_xml += TerrainHeightfield("rough", "rough_field", 0.0, 0.0, p.ground);
+    w.worldbody_xml += TerrainHeightfield("rough", "rough_field", 0.0, 0.0, 0.0, p.ground);
   }
-  w.ground_z = p.max_height * start_level;
+  w.ground_z = p.max_height * plateaus.centre_level;
   w.drop_allowance = w.ground_z;  // the floor at 0 is walkable ground
   w.region_end_x = 0.5 * p.size;
   w.goal_x = w.region_end_x + p.goal_after;

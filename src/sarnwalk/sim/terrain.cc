@@ -62,12 +62,13 @@ std::string TerrainHeightfieldAsset(const std::string& name, int nrow, int ncol,
 }
 
 std::string TerrainHeightfield(const std::string& name, const std::string& hfield, double x,
-                               double y, const GroundParams& ground, const char* material) {
-  const auto geom = [&](const std::string& geom_name, double z) {
+                               double y, double z, const GroundParams& ground,
+                               const char* material) {
+  const auto geom = [&](const std::string& geom_name, double dz) {
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "    <geom name=\"%s\" type=\"hfield\" hfield=\"%s\" pos=\"%.9g %.9g %.9g\"",
-                  geom_name.c_str(), hfield.c_str(), x, y, z);
+                  geom_name.c_str(), hfield.c_str(), x, y, z + dz);
     return std::string(buf);
   };
   std::string xml = geom(name, 0.0) + " material=\"" + material + "\"" +

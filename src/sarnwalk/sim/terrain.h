@@ -25,9 +25,10 @@ std::string TerrainBox(const std::string& name, double x0, double x1, double y0,
 std::string TerrainHeightfieldAsset(const std::string& name, int nrow, int ncol, double half_x,
                                     double half_y, double height);
 
-// a static heightfield geom of asset `hfield`, centred at (x, y) on the floor.
+// a static heightfield geom of asset `hfield`, centred at (x, y), its zero level at height z (its
+// solid base below).
 std::string TerrainHeightfield(const std::string& name, const std::string& hfield, double x,
-                               double y, const GroundParams& ground,
+                               double y, double z, const GroundParams& ground,
                                const char* material = "course_block");
 
 }  // namespace sarnwalk::sim

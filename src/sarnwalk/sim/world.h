@@ -20,9 +20,20 @@ struct HeightfieldData {
 };
 
 // m, about the height of the rear-body centre above the ground while the robot walks on flat ground
-// (0.043 m standing, 0.041-0.045 m walking: `sarnwalk run flat --controller adaptive --gait tetrapod
+// (0.043 m standing, 0.041-0.045 m walking: `sarnwalk run flat --controller adaptive --gait
+// tetrapod
 // --duration 60 --out DIR`, series.csv z), rounded up
 inline constexpr double kWalkingBodyZ = 0.05;
+
+// one stretch of a course along x with one kind of terrain: what is truly under the robot, against
+// which a terrain estimator's decisions are scored (the mixed course lists its stretches; the
+// single-kind courses list none).
+struct TerrainSection {
+  std::string kind;  // flat, rough, gap, obstacle, stairs
+  double x0, x1;     // m, where it begins and ends
+  double size;  // m, its drawn dimension: max_height, gap width, obstacle height or riser (0: flat)
+  double level;  // m, the height of the ground it starts from
+};
 
 struct CourseWorld {
   std::string asset_xml;      // MJCF inside <asset> (hfields, textures, materials); may be empty
@@ -42,7 +53,16 @@ struct CourseWorld {
   // top, not beside the step after walking round its end); -inf = no height condition
   double goal_min_z = -std::numeric_limits<double>::infinity();
   std::vector<HeightfieldData> heightfields;  // data of the <hfield> assets in asset_xml
+  std::vector<TerrainSection> sections;       // in order along x; empty for a single-kind course
 };
+
+// the section of `w` at x, or nullptr (before the first, after the last, or none listed).
+inline const TerrainSection* SectionAt(const CourseWorld& w, double x) {
+  for (const auto& s : w.sections) {
+    if (x >= s.x0 && x < s.x1) return &s;
+  }
+  return nullptr;
+}
 
 // whether the rear-body centre at (x, y, z) has reached the course's goal: the goal line, or out
 // of the exit square, at least goal_min_z high.

@@ -7,7 +7,8 @@ with the paper's Fig. 9 statement. behaviours: success rate per course for the S
 and for the control condition. gap-width: success rate against the gap width, one line per forward
 model, with the 80 % line of the summary. generalization: one panel per course family, the
 success rate (with its 95 % Wilson interval) against the swept parameter for each forward model,
-the paper's value and SARN's target range marked.
+the paper's value and SARN's target range marked. sweep: one bar per condition (its grid values),
+the success rate with its 95 % Wilson interval and the counts of successes, falls and time-outs.
 """
 import csv
 import json
@@ -136,6 +137,29 @@ def generalization(folder, result, out="plot.png"):
     fig.savefig(f"{folder}/{out}", dpi=90)
 
 
+def sweep(folder, result, out="plot.png"):
+    """one bar per condition: success rate (95 % Wilson), successes / falls / time-outs"""
+    conds = result["conditions"]
+    labels = ["\n".join(f"{k}={v}" for k, v in c.items() if isinstance(v, str)) for c in conds]
+    fig, ax = plt.subplots(figsize=(max(5.0, 1.1 * len(conds) + 1.5), 4.2))
+    for i, c in enumerate(conds):
+        n = c["trials"]
+        rate = c["successes"] / n if n else 0.0
+        lo, hi = wilson(c["successes"], n)
+        ax.bar(i, rate, 0.6, color="C0" if c.get("forward_model") != "none" else "0.7",
+               edgecolor="k")
+        ax.errorbar(i, rate, yerr=[[rate - lo], [hi - rate]], color="k", capsize=3)
+        ax.text(i, 1.08, f"{c['successes']}/{c['falls']}/{c['timeouts']}", ha="center",
+                fontsize=7)
+    ax.set_xticks(range(len(conds)), labels, fontsize=7)
+    ax.set_ylabel("success rate (95 % Wilson)")
+    ax.set_ylim(0, 1.18)
+    ax.set_title("successes / falls / time-outs of "
+                 f"{conds[0]['trials'] if conds else 0} trials per condition", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(f"{folder}/{out}", dpi=100)
+
+
 def main(folder):
     data = json.load(open(f"{folder}/conditions.json"))
     conds = data["conditions"]
@@ -144,6 +168,9 @@ def main(folder):
         return
     if data["experiment"] == "generalization":
         generalization(folder, data)
+        return
+    if data["experiment"] == "sweep":
+        sweep(folder, data)
         return
     if data["experiment"] == "gap-width":
         fig, ax = plt.subplots(figsize=(6, 3.6))

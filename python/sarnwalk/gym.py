@@ -41,7 +41,7 @@ from gymnasium import spaces
 from ._stepping import FELL, GOAL, OBSERVATION_SIZE, RUNNING, TIME_UP, UNSTABLE, SharedTrial
 
 ENVIRONMENTS = {"AmosFlat-v0": "flat", "AmosGap-v0": "gap", "AmosRough-v0": "rough",
-                "AmosObstacle-v0": "obstacle", "AmosStairs-v0": "stairs"}
+                "AmosObstacle-v0": "obstacle", "AmosStairs-v0": "stairs", "AmosMixed-v0": "mixed"}
 ACTION_MODES = ("motors", "modulation")
 FALL_PENALTY = 1.0
 

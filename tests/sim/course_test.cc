@@ -289,9 +289,9 @@ TEST(MixedCourse, SectionsLieWhereListedWithTheirDrawnDimensions) {
   EXPECT_DOUBLE_EQ(w.sections[0].x1, 0.8);  // the approach
   EXPECT_NEAR(rough.x1 - rough.x0, 1.5, 1e-12);
   EXPECT_GE(rough.size, 0.02);
-  EXPECT_LE(rough.size, 0.06);
+  EXPECT_LE(rough.size, 0.08);
   EXPECT_GE(gap.size, 0.08);
-  EXPECT_LE(gap.size, 0.15);
+  EXPECT_LE(gap.size, 0.22);
   EXPECT_GE(obstacle.size, 0.04);
   EXPECT_LE(obstacle.size, 0.10);
   EXPECT_GE(stairs.size, 0.04);

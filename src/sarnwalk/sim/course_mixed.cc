@@ -53,11 +53,11 @@ struct MixedParams {
   double goal_after = 0.5;    // m, goal line past the end of the last section
   double rough_length = 1.5;  // m
   double rough_lo = 0.02;     // m, highest plateau level: range
-  double rough_hi = 0.06;
+  double rough_hi = 0.08;
   double cell = 0.0787;  // m, rough patch grid spacing
   double plateau = 0.5;  // m, typical plateau size
   double gap_lo = 0.08;  // m, gap width: range
-  double gap_hi = 0.15;
+  double gap_hi = 0.22;
   double obstacle_lo = 0.04;  // m, obstacle height: range
   double obstacle_hi = 0.10;
   double obstacle_depth = 1.0;  // m, block length along x

@@ -2,9 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "support/robot.h"
-#include "support/user_error.h"
-
 #include <filesystem>
 
 #include "sarnwalk/common/error.h"
@@ -12,6 +9,8 @@
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/io/files.h"
 #include "sarnwalk/version.h"
+#include "support/robot.h"
+#include "support/user_error.h"
 
 namespace sarnwalk::experiment {
 namespace {
@@ -119,27 +118,30 @@ TEST(Sweep, OnlyARecordAsTheSweepWritesItIsReused) {
   edited.replace(edited.find("12.5"), 4, "11.5");
   EXPECT_FALSE(ReusableRecord(edited, params));  // the checksum no longer matches
   EXPECT_EQ((*reused)["traverse_time_s"], 12.5);
-  EXPECT_FALSE(ReusableRecord(Checksummed(good), {{"course", "flat"}, {"seed", 2}}));  // another trial
+  EXPECT_FALSE(
+      ReusableRecord(Checksummed(good), {{"course", "flat"}, {"seed", 2}}));  // another trial
   // a trial that ended in an error is run again, but its record is its result (--aggregate)
   std::string failed = good;
   failed.replace(failed.find("\"ok\""), 4, "\"error\"");
   EXPECT_FALSE(ReusableRecord(Checksummed(failed), params));
   EXPECT_TRUE(MatchingRecord(Checksummed(failed), params));
   EXPECT_FALSE(MatchingRecord(Checksummed(failed), {{"course", "flat"}, {"seed", 2}}));
-  for (const char* bad : {
-           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true})",
-           R"({"params": {"course": "flat", "seed": 1}, "status": 1, "success": true, "labels": {}})",
-           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": "yes", "labels": {}})",
-           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {"course": 3}})",
-           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "reason": 0})",
-           R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "fell": 0})",
-           R"([{"params": {"course": "flat", "seed": 1}}])", R"({"params": )", ""}) {
+  for (
+      const char* bad :
+      {R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true})",
+       R"({"params": {"course": "flat", "seed": 1}, "status": 1, "success": true, "labels": {}})",
+       R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": "yes", "labels": {}})",
+       R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {"course": 3}})",
+       R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "reason": 0})",
+       R"({"params": {"course": "flat", "seed": 1}, "status": "ok", "success": true, "labels": {}, "fell": 0})",
+       R"([{"params": {"course": "flat", "seed": 1}}])", R"({"params": )", ""}) {
     EXPECT_FALSE(ReusableRecord(Checksummed(bad), params)) << bad;
   }
   // what the tables make of a reused record
   ExperimentResult result;
   result.records.push_back({.id = "flat_1", .summary = *reused, .reused = true});
-  EXPECT_NE(TrialsCsv(result).find("flat_1,flat,,ok,1,12.5"), std::string::npos) << TrialsCsv(result);
+  EXPECT_NE(TrialsCsv(result).find("flat_1,flat,,ok,1,12.5"), std::string::npos)
+      << TrialsCsv(result);
 }
 
 TEST(Experiments, CourseParametersComeAfterTheConditionsOwn) {
@@ -187,28 +189,48 @@ TEST(Experiments, RegistryAndConditionSummaries) {
 
 TEST(Experiments, TheTrialsCsvGivesEveryFailureAReason) {
   ExperimentResult r;
-  r.records.push_back({"ok", {{"labels", {{"course", "rough"}}}, {"seed", 1}, {"status", "ok"},
-                              {"success", true}, {"traverse_time_s", 42.5}, {"distance_m", 1.8},
-                              {"fell", false}, {"reason", ""}, {"sim_time_s", 42.5}}, false});
-  r.records.push_back({"late", {{"labels", {{"course", "rough"}}}, {"seed", 2}, {"status", "ok"},
-                                {"success", false}, {"traverse_time_s", nullptr},
-                                {"distance_m", 0.5}, {"fell", false}, {"reason", ""},
-                                {"sim_time_s", 300}}, false});
-  r.records.push_back({"fell", {{"labels", {{"course", "rough"}}}, {"seed", 3}, {"status", "ok"},
-                                {"success", false}, {"traverse_time_s", nullptr},
-                                {"distance_m", 0.2}, {"fell", true},
-                                {"reason", "fell: body tilt beyond 60 deg"}, {"sim_time_s", 12}},
+  r.records.push_back({"ok",
+                       {{"labels", {{"course", "rough"}}},
+                        {"seed", 1},
+                        {"status", "ok"},
+                        {"success", true},
+                        {"traverse_time_s", 42.5},
+                        {"distance_m", 1.8},
+                        {"fell", false},
+                        {"reason", ""},
+                        {"sim_time_s", 42.5}},
+                       false});
+  r.records.push_back({"late",
+                       {{"labels", {{"course", "rough"}}},
+                        {"seed", 2},
+                        {"status", "ok"},
+                        {"success", false},
+                        {"traverse_time_s", nullptr},
+                        {"distance_m", 0.5},
+                        {"fell", false},
+                        {"reason", ""},
+                        {"sim_time_s", 300}},
+                       false});
+  r.records.push_back({"fell",
+                       {{"labels", {{"course", "rough"}}},
+                        {"seed", 3},
+                        {"status", "ok"},
+                        {"success", false},
+                        {"traverse_time_s", nullptr},
+                        {"distance_m", 0.2},
+                        {"fell", true},
+                        {"reason", "fell: body tilt beyond 60 deg"},
+                        {"sim_time_s", 12}},
                        false});
   const std::string csv = TrialsCsv(r);
-  EXPECT_NE(csv.find("ok,rough,1,ok,1,42.5,1.8,0,\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("late,rough,2,ok,0,,0.5,0,timeout: goal not reached in 300 s\n"),
+  EXPECT_NE(csv.find("ok,rough,1,ok,1,42.5,1.8,0,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("late,rough,2,ok,0,,0.5,0,timeout: goal not reached in 300 s,\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("fell,rough,3,ok,0,,0.2,1,fell: body tilt beyond 60 deg\n"),
+  EXPECT_NE(csv.find("fell,rough,3,ok,0,,0.2,1,fell: body tilt beyond 60 deg,\n"),
             std::string::npos)
       << csv;
 }
-
 
 // a records folder that cannot be made is refused before the first trial; a record that cannot be
 // written (here: its path is a folder) stops the sweep with a UserError in the calling thread,
@@ -227,7 +249,6 @@ TEST(Sweep, ARecordThatCannotBeWrittenIsAnErrorNotACrash) {
   }
   std::filesystem::remove_all(dir);
 }
-
 
 // a second sweep on a records folder in use fails at once (two experiments on one --out used to
 // mix their records); the temporary files a killed sweep left are removed.

@@ -18,7 +18,7 @@ TEST(TrialResult, JsonHasEveryFieldWithNaNAsNull) {
   r.ticks = 7;
   r.series.columns = {"time_s"};  // not a field
   const nlohmann::json j = ResultJson(r);
-  EXPECT_EQ(j.size(), 21u);
+  EXPECT_EQ(j.size(), 22u);
   EXPECT_TRUE(j["traverse_time_s"].is_null());
   EXPECT_EQ(j["distance_m"], 1.25);
   EXPECT_EQ(j["ticks"], 7);
@@ -50,15 +50,18 @@ TEST(TrialResult, ReadsBackWhatItWrote) {
 }
 
 TEST(TrialResult, TableColumnsAndCells) {
-  EXPECT_EQ(ResultTableColumns(), (std::vector<std::string>{"status", "success", "traverse_time_s",
-                                                            "distance_m", "fell", "reason"}));
+  EXPECT_EQ(ResultTableColumns(),
+            (std::vector<std::string>{"status", "success", "traverse_time_s", "distance_m", "fell",
+                                      "reason", "end_section"}));
   TrialResult r;
   r.traverse_time_s = kNaN;
   r.distance_m = 0.7271396353;
   r.fell = true;
   r.reason = "fell: body tilt beyond 60 deg";
-  EXPECT_EQ(ResultTableCells(r), (std::vector<std::string>{"ok", "0", "", "0.7271396353", "1",
-                                                           "fell: body tilt beyond 60 deg"}));
+  r.end_section = "gap";
+  EXPECT_EQ(ResultTableCells(r),
+            (std::vector<std::string>{"ok", "0", "", "0.7271396353", "1",
+                                      "fell: body tilt beyond 60 deg", "gap"}));
 }
 
 }  // namespace

@@ -97,6 +97,22 @@ TEST(Trial, ARobotStuckAtAFaceEndsAtTheStallTime) {
   EXPECT_LT(whole.distance_m - r.distance_m, 0.02);  // no further in the 30 s more
 }
 
+// the mixed course: open loop into a 0.3 m gap right after the start, the front body ends in it;
+// a course without sections names none.
+TEST(Trial, TheEndSectionIsTheStretchUnderTheFrontBody) {
+  TrialParams p;
+  p.course = "mixed";
+  p.course_params = {"order=gap,rough,obstacle,stairs", "approach=0.3", "gap_lo=0.3", "gap_hi=0.3"};
+  p.gait = "tripod";
+  p.duration = 30.0;
+  const TrialResult r = RunTrial(p, RobotXml());
+  EXPECT_TRUE(r.fell) << r.distance_m;
+  EXPECT_EQ(r.end_section, "gap");
+  p.duration = 0.5;
+  EXPECT_EQ(RunTrial(p, RobotXml()).end_section, "flat");
+  EXPECT_EQ(RunOnce("flat", "tripod", 0.5).end_section, "");
+}
+
 TEST(Trial, CourseDefaultsAreDefaultsThatAConfigOverrides) {
   const TrialParams rough = TrialDefaultsFor("rough");
   EXPECT_EQ(rough.course, "rough");

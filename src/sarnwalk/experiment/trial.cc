@@ -219,16 +219,22 @@ bool TrialRun::Advance(const MotorCommand& command) {
 }
 
 TrialResult TrialRun::Finish() {
-  metrics_.WriteTo(frame_, r_);
-  r_.warnings = sim_.warning_count();
+  WriteEnd(r_);
   return std::move(r_);
 }
 
 TrialResult TrialRun::Summary() const {
   TrialResult r = r_;
+  WriteEnd(r);
+  return r;
+}
+
+void TrialRun::WriteEnd(TrialResult& r) const {
   metrics_.WriteTo(frame_, r);
   r.warnings = sim_.warning_count();
-  return r;
+  const double front_x = sim_.data()->xpos[3 * sim_.front_body_id()];
+  const sim::TerrainSection* section = sim::SectionAt(world_, front_x);
+  r.end_section = section ? section->kind : "";
 }
 
 bool ResolvedTrial::needs_models() const {

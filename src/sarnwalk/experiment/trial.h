@@ -200,6 +200,7 @@ class TrialRun {
  private:
   void Record(const MotorCommand& command);
   bool Advance(const MotorCommand& command);  // the tick after the command
+  void WriteEnd(TrialResult& r) const;        // the metrics and the end of the run into r
 
   const TrialParams& p_;
   const TrialHooks& hooks_;

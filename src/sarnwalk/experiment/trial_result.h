@@ -29,6 +29,7 @@ struct TrialResult {
   double distance_m = 0.0;          // m, forward progress
   bool fell = false;                // the trial ended in a fall
   std::string reason;               // why the trial ended early ("" if it ran to the end)
+  std::string end_section;          // kind of stretch under the front body at the end (mixed)
   double goal_x_m = 0.0;            // m, the course's goal line
   double lateral_drift_m = 0.0;     // m
   double heading_change_rad = 0.0;  // rad
@@ -69,6 +70,10 @@ struct TrialResult {
     v("fell", r.fell, {.doc = "the trial ended in a fall", .table = true});
     v("reason", r.reason,
       {.doc = "why the trial ended early (\"\" if it ran to its end)", .table = true});
+    v("end_section", r.end_section,
+      {.doc = "the kind of stretch (sim/world.h TerrainSection) under the front body at the end; "
+              "\"\" on a course without sections",
+       .table = true});
     v("goal_x_m", r.goal_x_m, {.unit = "m", .doc = "the course's goal line"});
     v("lateral_drift_m", r.lateral_drift_m, {.unit = "m", .doc = "sideways progress"});
     v("heading_change_rad", r.heading_change_rad, {.unit = "rad", .doc = "turn of the heading"});

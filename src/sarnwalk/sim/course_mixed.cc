@@ -120,6 +120,11 @@ struct MixedParams {
       }
     }
     if (order != "seeded") (void)ParseOrder(order);
+    CheckPlateauWork(plateaus());
+  }
+
+  PlateauSpec plateaus() const {
+    return {.size_x = rough_length, .size_y = width, .cell = cell, .plateau = plateau};
   }
 
   // the four kinds in the order of a comma list; throws UserError unless each is there once.
@@ -193,10 +198,7 @@ CourseWorld BuildMixed(const MixedParams& p, std::uint64_t seed) {
       x += p.rough_length;
       strip(x0, x, level);
       if (size > 0.0) {
-        PlateauField plateaus = MakePlateauField(
-            "mixed_rough_field",
-            {.size_x = p.rough_length, .size_y = p.width, .cell = p.cell, .plateau = p.plateau},
-            rng);
+        PlateauField plateaus = MakePlateauField("mixed_rough_field", p.plateaus(), rng);
         w.asset_xml +=
             TerrainHeightfieldAsset("mixed_rough_field", plateaus.field.nrow, plateaus.field.ncol,
                                     0.5 * p.rough_length, 0.5 * p.width, size);

@@ -29,19 +29,10 @@ struct RoughParams {
   double start_pad = 0.45;   // m, half-size of the start plateau
   double goal_after = 0.3;   // m, the goal lies this far beyond the patch's border
 
-  // building the terrain compares every vertex, (size / cell)^2, with every plateau seed,
-  // (size / plateau)^2: at most kMaxWork comparisons (about a second; the defaults need 5.5e4).
-  static constexpr double kMaxWork = 1e9;
-  void CheckTogether() const {
-    const double vertices = (size / cell + 1) * (size / cell + 1);
-    const double seeds = size * size / (plateau * plateau);
-    if (vertices * seeds > kMaxWork) {
-      throw UserError("size " + FormatNumber(size) + ", cell " + FormatNumber(cell) +
-                      " and plateau " + FormatNumber(plateau) + " make " +
-                      FormatNumber(vertices * seeds) + " vertex-plateau comparisons, more than " +
-                      FormatNumber(kMaxWork) + ": a larger cell or plateau, or a smaller size");
-    }
+  PlateauSpec plateaus() const {
+    return {.size_x = size, .size_y = size, .cell = cell, .plateau = plateau, .pad = start_pad};
   }
+  void CheckTogether() const { CheckPlateauWork(plateaus()); }
 
   template <class V>
   void Visit(V& v) {

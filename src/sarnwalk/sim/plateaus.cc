@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "sarnwalk/common/error.h"
+
 namespace sarnwalk::sim {
 namespace {
 
@@ -21,13 +23,30 @@ int Vertices(double size, double cell) {
   return std::max(3, static_cast<int>(size / cell + 0.5) + 1);
 }
 
+int Seeds(const PlateauSpec& spec) {
+  return std::max(
+      1, static_cast<int>(spec.size_x * spec.size_y / (spec.plateau * spec.plateau) + 0.5));
+}
+
 }  // namespace
+
+void CheckPlateauWork(const PlateauSpec& spec) {
+  // in doubles: the counts of a refused spec can pass the range of int
+  const double vertices = (spec.size_x / spec.cell + 1) * (spec.size_y / spec.cell + 1);
+  const double seeds = spec.size_x * spec.size_y / (spec.plateau * spec.plateau);
+  if (vertices * seeds > kMaxPlateauWork) {
+    throw UserError(
+        "a rough patch of " + FormatNumber(spec.size_x) + " x " + FormatNumber(spec.size_y) +
+        " m with cell " + FormatNumber(spec.cell) + " and plateau " + FormatNumber(spec.plateau) +
+        " makes " + FormatNumber(vertices * seeds) + " vertex-plateau comparisons, more than " +
+        FormatNumber(kMaxPlateauWork) + ": a larger cell or plateau, or a smaller patch");
+  }
+}
 
 PlateauField MakePlateauField(const std::string& name, const PlateauSpec& spec, Rng& rng) {
   const int ncol = Vertices(spec.size_x, spec.cell);
   const int nrow = Vertices(spec.size_y, spec.cell);
-  const int nseeds = std::max(
-      1, static_cast<int>(spec.size_x * spec.size_y / (spec.plateau * spec.plateau) + 0.5));
+  const int nseeds = Seeds(spec);
   struct Seed {
     double x, y;
     int level;

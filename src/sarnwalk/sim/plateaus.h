@@ -38,4 +38,10 @@ struct PlateauField {
 // the field named `name`, drawn from `rng` (the seeds' positions and levels, in that order).
 PlateauField MakePlateauField(const std::string& name, const PlateauSpec& spec, Rng& rng);
 
+// making a field compares every interior vertex with every seed, about n_x n_y n_s comparisons:
+// at most kMaxPlateauWork (about a second; the rough course's defaults need 5.5e4).
+inline constexpr double kMaxPlateauWork = 1e9;
+// throws UserError naming the sizes and the count if `spec` needs more than kMaxPlateauWork.
+void CheckPlateauWork(const PlateauSpec& spec);
+
 }  // namespace sarnwalk::sim

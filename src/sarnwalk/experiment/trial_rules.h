@@ -17,8 +17,9 @@
 //            or of the height p_z (a climb raises the body before it moves it forward). Each
 //            measure keeps its own best; the clock restarts at the start and at every new best.
 //            The trial ends unsuccessful, not a fall: a time-out that comes early. It saves the
-//            simulated time of a robot stuck in front of a face or on an edge, which is most of
-//            the time of a sweep over hard values.
+//            simulated time of a robot stuck in front of a face or on an edge, at the price of
+//            the successes that come after a longer standstill (measured on the generalization
+//            experiment: docs/generalization.md, "Stalls, tried and left off"; off by default).
 #include <string>
 
 #include "sarnwalk/common/amos2.h"

@@ -19,10 +19,9 @@ struct HeightfieldData {
   std::vector<float> data;  // nrow * ncol values in [0, 1], row-major
 };
 
-// m, about the height of the rear-body centre above the ground while the robot walks on flat ground
-// (0.043 m standing, 0.041-0.045 m walking: `sarnwalk run flat --controller adaptive --gait
-// tetrapod
-// --duration 60 --out DIR`, series.csv z), rounded up
+// m, about the height of the rear-body centre above the ground while the robot walks on flat
+// ground (0.043 m standing, 0.041-0.045 m walking: `sarnwalk run flat --controller adaptive
+// --gait tetrapod --duration 60 --out DIR`, series.csv z), rounded up
 inline constexpr double kWalkingBodyZ = 0.05;
 
 // one stretch of a course along x with one kind of terrain: what is truly under the robot, against
@@ -31,8 +30,8 @@ inline constexpr double kWalkingBodyZ = 0.05;
 struct TerrainSection {
   std::string kind;  // flat, rough, gap, obstacle, stairs
   double x0, x1;     // m, where it begins and ends
-  double size;  // m, its drawn dimension: max_height, gap width, obstacle height or riser (0: flat)
-  double level;  // m, the height of the ground it starts from
+  double size;       // m, drawn: max_height, gap width, obstacle height, riser (flat: 0)
+  double level;      // m, the height of the ground it starts from
 };
 
 struct CourseWorld {

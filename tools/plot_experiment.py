@@ -89,6 +89,15 @@ def wilson(k, n, z=1.959963984540054):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def wilson_bars(conds):
+    """the rates of conditions and their 95 % Wilson intervals as errorbar offsets (never negative:
+    the interval's rounding can put a bound a hair past the rate)"""
+    rate = [c["successes"] / c["trials"] if c["trials"] else 0.0 for c in conds]
+    ci = [wilson(c["successes"], c["trials"]) for c in conds]
+    return rate, [[max(0.0, r - lo) for r, (lo, _) in zip(rate, ci)],
+                  [max(0.0, hi - r) for r, (_, hi) in zip(rate, ci)]]
+
+
 def generalization(folder, result, out="plot.png"):
     """one panel per family: success rate against the swept value, per forward model"""
     conds = result["conditions"]
@@ -104,12 +113,9 @@ def generalization(folder, result, out="plot.png"):
         for k, model in enumerate(models):
             rows_m = sorted((float(c["value"]), c) for c in cs if c["forward_model"] == model)
             x = [v + (k - 1) * spread for v, _ in rows_m]  # apart, so equal rates show
-            rate = [c["successes"] / c["trials"] for _, c in rows_m]
-            ci = [wilson(c["successes"], c["trials"]) for _, c in rows_m]
-            ax.errorbar(x, rate, yerr=[[max(0.0, r - lo) for r, (lo, _) in zip(rate, ci)],
-                                       [max(0.0, hi - r) for r, (_, hi) in zip(rate, ci)]],
-                        marker="o", ms=3, capsize=2, lw=1.2, color=MODEL_COLORS.get(model),
-                        label=MODEL_NAMES.get(model, model))
+            rate, bars = wilson_bars([c for _, c in rows_m])
+            ax.errorbar(x, rate, yerr=bars, marker="o", ms=3, capsize=2, lw=1.2,
+                        color=MODEL_COLORS.get(model), label=MODEL_NAMES.get(model, model))
         lo, hi = fam["target"]
         ax.axvspan(lo, min(hi, values[-1]), color="C2", alpha=0.08, lw=0)
         ax.axhline(result["summary"]["criterion"], ls=":", color="k", lw=0.8)
@@ -142,13 +148,11 @@ def sweep(folder, result, out="plot.png"):
     conds = result["conditions"]
     labels = ["\n".join(f"{k}={v}" for k, v in c.items() if isinstance(v, str)) for c in conds]
     fig, ax = plt.subplots(figsize=(max(5.0, 1.1 * len(conds) + 1.5), 4.2))
+    rate, bars = wilson_bars(conds)
+    ax.bar(range(len(conds)), rate, 0.6, edgecolor="k",
+           color=["0.7" if c.get("forward_model") == "none" else "C0" for c in conds])
+    ax.errorbar(range(len(conds)), rate, yerr=bars, fmt="none", color="k", capsize=3)
     for i, c in enumerate(conds):
-        n = c["trials"]
-        rate = c["successes"] / n if n else 0.0
-        lo, hi = wilson(c["successes"], n)
-        ax.bar(i, rate, 0.6, color="C0" if c.get("forward_model") != "none" else "0.7",
-               edgecolor="k")
-        ax.errorbar(i, rate, yerr=[[rate - lo], [hi - rate]], color="k", capsize=3)
         ax.text(i, 1.08, f"{c['successes']}/{c['falls']}/{c['timeouts']}", ha="center",
                 fontsize=7)
     ax.set_xticks(range(len(conds)), labels, fontsize=7)

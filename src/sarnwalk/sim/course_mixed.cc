@@ -36,12 +36,6 @@ namespace {
 constexpr std::array<std::string_view, 4> kSectionKinds = {"rough", "gap", "obstacle", "stairs"};
 constexpr double kBehind = 1.0;  // m, strip behind the start
 
-// a drawn range [lo, hi] of one section's dimension.
-struct Range {
-  double lo, hi;
-  double Draw(Rng& rng) const { return rng.Uniform(lo, hi); }
-};
-
 struct MixedParams {
   GroundParams ground;
   std::string order = "seeded";
@@ -165,10 +159,10 @@ std::array<std::string_view, 4> SectionOrder(const MixedParams& p, Rng& rng) {
 CourseWorld BuildMixed(const MixedParams& p, std::uint64_t seed) {
   Rng rng(seed);
   const std::array<std::string_view, 4> order = SectionOrder(p, rng);
-  const double rough_height = Range{p.rough_lo, p.rough_hi}.Draw(rng);
-  const double gap_width = Range{p.gap_lo, p.gap_hi}.Draw(rng);
-  const double obstacle_height = Range{p.obstacle_lo, p.obstacle_hi}.Draw(rng);
-  const double riser = Range{p.riser_lo, p.riser_hi}.Draw(rng);
+  const double rough_height = rng.Uniform(p.rough_lo, p.rough_hi);
+  const double gap_width = rng.Uniform(p.gap_lo, p.gap_hi);
+  const double obstacle_height = rng.Uniform(p.obstacle_lo, p.obstacle_hi);
+  const double riser = rng.Uniform(p.riser_lo, p.riser_hi);
 
   CourseWorld w;
   w.asset_xml = TerrainAssets();

@@ -45,8 +45,8 @@ const std::vector<CourseEntry>& CourseRegistry() {
       {"stairs",
        &MakeStairsCourse,
        {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
-      // every kind of terrain in one run: no gait suits them all; the slow climbing one is the
-      // default (docs/mixed.md measures each gait with each backbone mode on it)
+      // every kind of terrain in one run: the wave gait with the climb mode, the one fixed choice
+      // that crossed it in 20 of 20 (docs/mixed.md measures each gait with each backbone mode)
       {"mixed",
        &MakeMixedCourse,
        {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},

@@ -53,13 +53,7 @@ struct RoughParams {
 CourseWorld BuildRough(const RoughParams& p, std::uint64_t seed) {
   Rng rng(seed);
   // the robot starts at the centre, on the first plateau
-  PlateauField plateaus = MakePlateauField("rough_field",
-                                           {.size_x = p.size,
-                                            .size_y = p.size,
-                                            .cell = p.cell,
-                                            .plateau = p.plateau,
-                                            .pad = p.start_pad},
-                                           rng);
+  PlateauField plateaus = MakePlateauField("rough_field", p.plateaus(), rng);
   const int n = plateaus.field.ncol;
   CourseWorld w;
   w.asset_xml = TerrainAssets();

@@ -66,7 +66,7 @@ struct Recording {
 Recording RunClosedLoop(const experiment::TrialParams& params) {
   Recording rec;
   experiment::TrialHooks hooks;
-  hooks.on_tick = [&rec](const sim::Simulation& sim) {
+  hooks.on_tick = [&rec](const sim::Simulation& sim, const control::Controller&) {
     rec.last = Clock::now();
     if (!rec.model) {
       rec.model.reset(mj_copyModel(nullptr, sim.model()));

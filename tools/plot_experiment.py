@@ -9,10 +9,15 @@ model, with the 80 % line of the summary. generalization: one panel per course f
 success rate (with its 95 % Wilson interval) against the swept parameter for each forward model,
 the paper's value and SARN's target range marked. sweep: one bar per condition (its grid values),
 the success rate with its 95 % Wilson interval and the counts of successes, falls and time-outs.
+
+    tools/plot_experiment.py DIR
+    tools/plot_experiment.py DIR --with OTHER [OTHER ...] --out FILE.png   (sweeps: the conditions
+        of the other sweep folders as bars after DIR's, in one plot)
 """
 import csv
 import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -213,5 +218,24 @@ def main(folder):
     fig.savefig(f"{folder}/plot.png", dpi=100)
 
 
+def compare(folder, others, out):
+    """the sweep bars of `folder` and then of each folder of `others`, in one plot `out`"""
+    merged = json.load(open(f"{folder}/conditions.json"))
+    for other in others:
+        data = json.load(open(f"{other}/conditions.json"))
+        if data["experiment"] != "sweep" or merged["experiment"] != "sweep":
+            raise SystemExit("plot_experiment: --with compares sweep folders only")
+        merged["conditions"] += data["conditions"]
+    sweep(os.path.dirname(os.path.abspath(out)), merged, os.path.basename(out))
+
+
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if "--with" in sys.argv:
+        args = sys.argv[1:]
+        if "--out" not in args or args.index("--with") != 1:
+            raise SystemExit("usage: plot_experiment.py DIR [--with OTHER ... --out FILE.png]")
+        out = args[args.index("--out") + 1]
+        others = args[2:args.index("--out")]
+        compare(args[0], others, out)
+    else:
+        main(sys.argv[1])

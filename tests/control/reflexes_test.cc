@@ -501,3 +501,48 @@ TEST(Reflexes, TheSelectedRuleIsTheRuleUnitUsedDirectly) {
 
 }  // namespace
 }  // namespace sarnwalk::control
+
+namespace sarnwalk::control {
+namespace {
+
+// a gait switch (the autonomous controller): the dasgupta2015 rule with its MI set afterwards
+// searches exactly as one made with that MI.
+TEST(Reflexes, ASwitchedMiGivesTheDasgupta2015RuleTheGainsOfTheNewGait) {
+  const ReflexParams p;
+  const SearchLimits limits = p.dead_band.limits();
+  Reflexes made(ReflexSetup{}, Dasgupta2015Rule(p.dasgupta2015, p.manoonpong2013, limits, 0.09));
+  Reflexes switched(ReflexSetup{},
+                    Dasgupta2015Rule(p.dasgupta2015, p.manoonpong2013, limits, 0.02));
+  switched.SetMi(0.09);
+  EXPECT_EQ(std::get<Dasgupta2015Rule>(switched.rule()).mi(), 0.09);
+  neural::LegAdaptation a, b;
+  for (int k = 0; k < 60; ++k) {  // stance, the prediction says contact, none felt
+    const ReflexInput in{All(1.0), All(0.0), All(-1.0), {0, 0}};
+    made.Step(in, a);
+    switched.Step(in, b);
+    ASSERT_EQ(made.state().legs[kR0].search, switched.state().legs[kR0].search) << k;
+  }
+  EXPECT_GT(made.state().legs[kR0].search, 0.0);
+}
+
+// a backbone-mode switch starts the new mode's unit from rest and keeps the legs' accumulators.
+TEST(Reflexes, AModeSwitchRestartsTheBackboneUnitsAndKeepsTheAccumulators) {
+  const ReflexParams p;
+  Reflexes r(ReflexSetup{.mode = BackboneMode::kClimb}, DeadBandRule(p.dead_band));
+  neural::LegAdaptation out;
+  for (int k = 0; k < 30; ++k) r.Step({All(1.0), All(0.0), All(-1.0), {0.8, 0.8}}, out);
+  ASSERT_GT(r.state().climb.n0, 0.0);
+  const double search = r.state().legs[kL1].search;
+  ASSERT_GT(search, 0.0);
+  r.SetMode(BackboneMode::kClimb);  // the same mode: nothing changes
+  EXPECT_GT(r.state().climb.n0, 0.0);
+  r.SetMode(BackboneMode::kGap);
+  EXPECT_EQ(r.setup().mode, BackboneMode::kGap);
+  EXPECT_EQ(r.state().climb.n0, 0.0);
+  EXPECT_EQ(r.state().climb.n4, 0.0);
+  EXPECT_EQ(r.state().gap.counter, 0);
+  EXPECT_EQ(r.state().legs[kL1].search, search);
+}
+
+}  // namespace
+}  // namespace sarnwalk::control

@@ -99,7 +99,8 @@ void Run(const RunArgs& args, Context& ctx) {
   rec.view = args.view == "side"    ? sim::kSideView
              : args.view == "front" ? sim::kFrontView
                                     : sim::kThreeQuarterView;
-  rec.label = p.course + " / " + p.controller + " / " + trial.gait();
+  rec.label = p.course + " / " + p.controller;
+  if (!control::FindController(p.controller).own_gait) rec.label += " / " + trial.gait();
   rec.plot_signals = args.video_plot;
   rec.plot_window = args.video_plot_window;
   experiment::TrialRecorder recorder(rec, trial);

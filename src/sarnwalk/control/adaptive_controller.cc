@@ -233,6 +233,16 @@ void AdaptiveController::Modulate(double mi, double reflex_gain) {
   reflex_gain_ = reflex_gain;
 }
 
+void AdaptiveController::SwitchGait(std::string_view gait) {
+  const double mi = neural::GaitMi(gait);
+  if (has_forward_models()) {
+    const int slot = GaitSlot(gait);
+    for (auto& m : models_) m->SelectGait(slot);
+  }
+  network_.SetMi(mi);
+  reflexes_.SetMi(mi);
+}
+
 void AdaptiveController::DescribeSignals(std::vector<SignalInfo>& out) const {
   control::DescribeSignals(NetworkSignals(), out);
   control::DescribeSignals<C>(kAdaptiveSignals, out);

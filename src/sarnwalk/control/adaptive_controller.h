@@ -61,6 +61,14 @@ class AdaptiveController final : public Controller {
   // outside [0, 0.5] or reflex_gain outside [0, 2].
   void Modulate(double mi, double reflex_gain);
   double reflex_gain() const { return reflex_gain_; }
+  // switches to `gait` (neural/gaits.h) from the next tick on without resetting the rhythm: the
+  // CPG's MI, every forward model's readout of that gait (GaitSlot) and the reflex rule's MI; the
+  // reservoirs' states and the reflexes' accumulators are kept. Throws UserError for an unknown
+  // gait, or, with forward models, one they are not trained for.
+  void SwitchGait(std::string_view gait);
+  // switches the backbone mode from the next tick on (Reflexes::SetMode).
+  void SwitchBackbone(BackboneMode mode) { reflexes_.SetMode(mode); }
+  BackboneMode backbone_mode() const { return reflexes_.setup().mode; }
 
   const ReflexState& reflex_state() const { return reflexes_.state(); }
   const neural::LegAdaptation& adaptation() const { return adaptation_; }

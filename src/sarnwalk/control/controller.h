@@ -15,9 +15,11 @@
 
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
+#include "sarnwalk/control/behaviour.h"
 #include "sarnwalk/control/heading.h"
 #include "sarnwalk/control/reflexes.h"
 #include "sarnwalk/control/signals.h"
+#include "sarnwalk/control/terrain_estimator.h"
 #include "sarnwalk/forward_model/forward_model.h"
 
 namespace sarnwalk::control {
@@ -72,6 +74,9 @@ struct ControllerConfig {
   GapParams gap;
   ClimbParams climb;
   HeadingParams heading;
+  // for the autonomous controller (not in the field list: set by the trial)
+  TerrainParams terrain;
+  AutonomousParams autonomous;
 
   template <class V>
   void Visit(V& v) {
@@ -100,6 +105,8 @@ class Controller {
   // appends the signals' values of the last Step (after a reset: of the reset state) to `row`.
   // Reads only; allocates only if `row` has to grow. Not called unless a trial records.
   virtual void AppendSignals(std::vector<double>& row) const = 0;
+  // what the controller is doing, in a few words, for a video's overlay ("" = nothing to say).
+  virtual std::string Status() const { return {}; }
 };
 
 // one entry of the controller list.
@@ -107,12 +114,16 @@ struct ControllerEntry {
   std::string_view name;
   std::string_view doc;
   std::unique_ptr<Controller> (*make)(const ControllerConfig&);
+  bool forward_models = false;  // takes trained forward models (ControllerConfig::forward_models)
+  bool own_gait = false;        // chooses its gait and backbone mode itself
 };
 
 // every controller, in listing order.
 const std::vector<ControllerEntry>& ControllerRegistry();
 // "open-loop".
 std::string ControllerNames();
+// the entry of a controller by name; throws UserError listing the valid names.
+const ControllerEntry& FindController(std::string_view name);
 // a controller by name; throws UserError listing the valid names, or for a bad config value
 // (an unknown gait lists the gaits).
 std::unique_ptr<Controller> MakeController(std::string_view name, const ControllerConfig& config);

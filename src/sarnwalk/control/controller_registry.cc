@@ -2,6 +2,7 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/common/names.h"
 #include "sarnwalk/control/adaptive_controller.h"
+#include "sarnwalk/control/autonomous_controller.h"
 #include "sarnwalk/control/controller.h"
 #include "sarnwalk/control/open_loop_controller.h"
 
@@ -17,17 +18,31 @@ std::unique_ptr<Controller> Make(const ControllerConfig& config) {
 
 const std::vector<ControllerEntry>& ControllerRegistry() {
   static const std::vector<ControllerEntry> kControllers = {
-      {"open-loop", "CPG gait player without feedback", &Make<OpenLoopController>},
-      {"adaptive", "CPG network with forward models and searching, elevation, backbone reflexes",
-       &Make<AdaptiveController>},
+      {.name = "open-loop",
+       .doc = "CPG gait player without feedback",
+       .make = &Make<OpenLoopController>},
+      {.name = "adaptive",
+       .doc = "CPG network with forward models and searching, elevation, backbone reflexes",
+       .make = &Make<AdaptiveController>,
+       .forward_models = true},
+      {.name = "autonomous",
+       .doc = "the adaptive controller with gait and backbone mode chosen by a terrain-state "
+              "estimator",
+       .make = &Make<AutonomousController>,
+       .forward_models = true,
+       .own_gait = true},
   };
   return kControllers;
 }
 
 std::string ControllerNames() { return JoinNames(ControllerRegistry()); }
 
+const ControllerEntry& FindController(std::string_view name) {
+  return FindByName(ControllerRegistry(), name, "controller");
+}
+
 std::unique_ptr<Controller> MakeController(std::string_view name, const ControllerConfig& config) {
-  return FindByName(ControllerRegistry(), name, "controller").make(config);
+  return FindController(name).make(config);
 }
 
 }  // namespace sarnwalk::control

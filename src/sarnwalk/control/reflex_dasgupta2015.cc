@@ -10,8 +10,14 @@ Dasgupta2015Rule::Dasgupta2015Rule(const Dasgupta2015Params& p,
     : p_(p),
       original_(original),
       limits_(limits),
-      mi_(mi),
-      kp_(10.0 + std::exp(11.0 * mi)),
-      kid_(0.5 + std::exp(11.0 * mi)) {}
+      mi_(mi) {
+  SetMi(mi);
+}
+
+void Dasgupta2015Rule::SetMi(double mi) {
+  mi_ = mi;
+  kp_ = 10.0 + std::exp(11.0 * mi);
+  kid_ = 0.5 + std::exp(11.0 * mi);
+}
 
 }  // namespace sarnwalk::control

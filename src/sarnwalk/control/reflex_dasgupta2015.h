@@ -78,6 +78,8 @@ class Dasgupta2015Rule {
 
   const Dasgupta2015Params& params() const { return p_; }
   double mi() const { return mi_; }
+  // a new MI (a gait switch): the PID gains follow it; the accumulators are kept.
+  void SetMi(double mi);
   const LegState& leg(Leg leg) const { return legs_[leg]; }
   void Reset() { legs_ = {}; }
 
@@ -129,7 +131,7 @@ class Dasgupta2015Rule {
   Manoonpong2013Params original_;
   SearchLimits limits_;
   double mi_;
-  double kp_, kid_;  // kp, ki = kd
+  double kp_ = 0, kid_ = 0;  // kp, ki = kd
   std::array<LegState, kNumLegs> legs_{};
 };
 

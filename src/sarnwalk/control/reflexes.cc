@@ -115,4 +115,19 @@ void Reflexes::Step(const ReflexInput& in, neural::LegAdaptation& out) {
   std::visit([&](auto& rule) { StepReflexes(setup_, in, rule, state_, out); }, rule_);
 }
 
+void Reflexes::SetMi(double mi) {
+  std::visit(
+      [&](auto& rule) {
+        if constexpr (requires { rule.SetMi(mi); }) rule.SetMi(mi);
+      },
+      rule_);
+}
+
+void Reflexes::SetMode(BackboneMode mode) {
+  if (mode == setup_.mode) return;
+  setup_.mode = mode;
+  state_.gap = GapState{};
+  state_.climb = ClimbState{};
+}
+
 }  // namespace sarnwalk::control

@@ -159,6 +159,11 @@ class Reflexes {
   void Reset();
   // one tick (StepReflexes with the rule in use).
   void Step(const ReflexInput& in, neural::LegAdaptation& out);
+  // a gait switch: the rule's MI (the dasgupta2015 rule's PID gains; the other rules have none).
+  void SetMi(double mi);
+  // a backbone-mode switch from the next tick on; a new mode starts its backbone unit from rest
+  // (the gap crossing's counter and the climbing neurons at 0), the legs' accumulators are kept.
+  void SetMode(BackboneMode mode);
 
   const ReflexSetup& setup() const { return setup_; }
   const ReflexRuleUnit& rule() const { return rule_; }

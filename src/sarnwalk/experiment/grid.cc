@@ -4,6 +4,7 @@
 #include <set>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/control/controller.h"
 #include "sarnwalk/io/config.h"
 #include "sarnwalk/sim/course.h"
 
@@ -125,8 +126,8 @@ std::vector<SweepTrial> PlanGridSweep(const ExperimentParams& e, const ModelProv
     TrialParams p = base;
     io::Configure(p, "", sets);
     const std::vector<std::string> all_course_params = WithCourseParams(course_params, e);
-    const bool needs_models =
-        p.controller == "adaptive" && p.forward_model != forward_model::kNoForwardModel;
+    const bool needs_models = control::FindController(p.controller).forward_models &&
+                              p.forward_model != forward_model::kNoForwardModel;
     const auto point_models = needs_models ? models(p.forward_model) : nullptr;
     for (int seed : TrialSeeds(e)) {
       SweepTrial t;

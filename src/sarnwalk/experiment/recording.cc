@@ -83,7 +83,9 @@ void TrialRecorder::CheckPlots(const ResolvedTrial& trial) {
 
 void TrialRecorder::Attach(TrialHooks& hooks) {
   if (!active()) return;
-  hooks.on_tick = [this](const sim::Simulation& s) { OnTick(s); };
+  hooks.on_tick = [this](const sim::Simulation& s, const control::Controller& c) {
+    OnTick(s, c.Status());
+  };
   if (!plot_columns_.empty()) {
     hooks.on_row = [this](const std::vector<std::string>& columns, const std::vector<double>& row) {
       OnRow(columns, row);
@@ -123,7 +125,7 @@ const std::vector<sim::PlotPanel>& TrialRecorder::Plots(double now) {
   return panels_;
 }
 
-void TrialRecorder::OnTick(const sim::Simulation& sim) {
+void TrialRecorder::OnTick(const sim::Simulation& sim, const std::string& status) {
   if (!active()) return;
   const double t = sim.time();
   const double half_tick = 0.5 * sim.params().control_period;
@@ -150,10 +152,10 @@ void TrialRecorder::OnTick(const sim::Simulation& sim) {
           1.0 / (sim.params().control_period * params_.video_every));
     }
   }
-  char overlay[160];
+  char overlay[240];
   const auto& p = sim.sensors().body_position;
-  std::snprintf(overlay, sizeof overlay, "%s  t = %.2f s  x = %.2f m", params_.label.c_str(), t,
-                p[0]);
+  std::snprintf(overlay, sizeof overlay, "%s  t = %.2f s  x = %.2f m%s%s", params_.label.c_str(), t,
+                p[0], status.empty() ? "" : "\n", status.c_str());
   const auto& rgb =
       renderer_->Render(sim.data(), sim.rear_body_id(), params_.view, overlay, Plots(t));
   if (frame) video_->AddFrame(rgb);

@@ -53,8 +53,9 @@ class TrialRecorder {
   void Attach(TrialHooks& hooks);
   // keeps the plotted columns of a row (TrialHooks::on_row).
   void OnRow(const std::vector<std::string>& columns, const std::vector<double>& row);
-  // renders what this tick needs (a video frame, a snapshot).
-  void OnTick(const sim::Simulation& sim);
+  // renders what this tick needs (a video frame, a snapshot); `status` (the controller's
+  // Controller::Status, "" = none) is a second line of the overlay.
+  void OnTick(const sim::Simulation& sim, const std::string& status = {});
   // closes the video (renamed into place) and returns the files written.
   std::vector<std::filesystem::path> Finish();
 

@@ -40,7 +40,12 @@ void CheckController(const std::string& name, const std::string& gait) {
 struct TickSample {
   const SensorFrame* frame;
   const MotorCommand* command;
+  int terrain_truth;  // sim::TerrainTruth under and ahead of the front body
 };
+
+// m: the terrain truth covers the stretch from the front body's centre this far ahead, the reach
+// of the front feet (about 0.1 m) and of the range sensors' view of a face.
+constexpr double kTruthAhead = 0.25;
 
 constexpr std::array<std::string_view, 2> kRangeNames = {"FR", "FL"};
 
@@ -97,6 +102,11 @@ constexpr control::Signal<TickSample> kTickSignals[] = {
      .meaning = "motor command sent in this tick, normalized [-1, 1] (cmd_BJ: the backbone)",
      .read = [](const TickSample& s, int m) { return (*s.command)[m]; },
      .index_names = control::kPerMotor},
+    {.name = "terrain_truth",
+     .meaning = "the terrain under and up to 0.25 m ahead of the front body, from the course's "
+                "listed stretches (the mixed course): 0 flat, 1 rough, 2 stairs, 3 obstacle, 4 gap, "
+                "the later of two; -1 = none listed",
+     .read = [](const TickSample& s, int) { return static_cast<double>(s.terrain_truth); }},
 };
 
 // one CSV field, quoted if it has a comma, quote or line break.
@@ -162,12 +172,16 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
     }
     Record(sim_.command());
   }
-  if (hooks_.on_tick) hooks_.on_tick(sim_);
+  if (hooks_.on_tick) hooks_.on_tick(sim_, *controller_);
 }
 
 void TrialRun::Record(const MotorCommand& command) {
   row_.clear();
-  control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command}, row_);
+  const int truth =
+      world_.sections.empty()
+          ? -1
+          : sim::TerrainTruth(world_, sim_.data()->xpos[3 * sim_.front_body_id()], kTruthAhead);
+  control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command, truth}, row_);
   controller_->AppendSignals(row_);
   if (p_.record_series) r_.series.rows.push_back(row_);
   if (hooks_.on_row) hooks_.on_row(columns_, row_);
@@ -194,7 +208,7 @@ bool TrialRun::Advance(const MotorCommand& command) {
   if (rows_) Record(command);
   sim_.FootPenetrations(sinks_);
   metrics_.AddTick(frame_, sinks_);
-  if (hooks_.on_tick) hooks_.on_tick(sim_);
+  if (hooks_.on_tick) hooks_.on_tick(sim_, *controller_);
   if (hooks_.progress && hooks_.progress_every > 0 && r_.ticks % hooks_.progress_every == 0) {
     hooks_.progress(frame_.time, p_.duration);
   }
@@ -238,7 +252,8 @@ void TrialRun::WriteEnd(TrialResult& r) const {
 }
 
 bool ResolvedTrial::needs_models() const {
-  return params.controller == "adaptive" && params.forward_model != "none";
+  return control::FindController(params.controller).forward_models &&
+         params.forward_model != forward_model::kNoForwardModel;
 }
 
 void ResolvedTrial::UseModels(std::shared_ptr<const forward_model::LegModels> models) {
@@ -275,6 +290,8 @@ ResolvedTrial ResolveTrial(const TrialParams& params) {
   c.gap = params.gap;
   c.climb = params.climb;
   c.heading = params.heading;
+  c.terrain = params.terrain;
+  c.autonomous = params.autonomous;
   CheckController(params.controller, c.gait);
   if (t.needs_models()) {
     control::GaitSlot(c.gait);  // throws for a gait the forward models are not trained for
@@ -347,10 +364,11 @@ std::string SummaryJson(const ResolvedTrial& trial, const TrialResult& result) {
   TrialParams listed = p;
   j["trial_params"] = io::ToJson(Flatten(listed));  // every key of `run --show-config`
   j["controller"] = p.controller;
-  j["gait"] = trial.gait();
-  if (p.controller == "adaptive") {
+  const control::ControllerEntry& entry = control::FindController(p.controller);
+  j["gait"] = entry.own_gait ? "autonomous" : trial.gait();
+  if (entry.forward_models) {
     j["forward_model"] = p.forward_model;
-    j["backbone"] = trial.backbone();
+    j["backbone"] = entry.own_gait ? "autonomous" : trial.backbone();
   }
   j["duration_s"] = p.duration;
   j["seed"] = p.seed;

@@ -66,6 +66,9 @@ struct TrialParams {
   control::GapParams gap;
   control::ClimbParams climb;
   control::HeadingParams heading;
+  // the autonomous controller (control/autonomous_controller.h)
+  control::TerrainParams terrain;
+  control::AutonomousParams autonomous;
   // the trained forward models (not a field: loaded by the caller, see model_cache.h)
   std::shared_ptr<const forward_model::LegModels> models;
 
@@ -124,6 +127,8 @@ struct TrialParams {
     v.Section("gap", gap);
     v.Section("climb", climb);
     v.Section("heading", heading);
+    v.Section("terrain", terrain);
+    v.Section("autonomous", autonomous);
   }
 };
 
@@ -140,7 +145,8 @@ struct ResolvedTrial {
 
   const std::string& gait() const { return controller.gait; }
   const std::string& backbone() const { return controller.reflex.backbone; }
-  // whether the controller takes trained forward models (adaptive, forward_model not "none").
+  // whether the controller takes trained forward models (its registry entry says so, and
+  // forward_model is not "none").
   bool needs_models() const;
   // gives the trial its forward models (params.models and the controller's); throws UserError if
   // they are not of the kind params.forward_model names.
@@ -162,8 +168,8 @@ struct TrialHooks {
   // every `progress_every` ticks: simulated time so far and the duration (s).
   std::function<void(double time_s, double duration_s)> progress;
   long progress_every = 100;
-  // after the reset and after every control tick (for rendering).
-  std::function<void(const sim::Simulation&)> on_tick;
+  // after the reset and after every control tick (for rendering), with the trial's controller.
+  std::function<void(const sim::Simulation&, const control::Controller&)> on_tick;
   // the tick's row of the time series (values in the order of `columns`, the names of
   // SeriesDictionary, the same object on every call), just before each on_tick. Setting it makes
   // the trial compute the rows even if it does not keep them (record_series false).

@@ -3,9 +3,11 @@
 // the terrain, where the robot starts and where the goal line is. Courses (course.h) produce it;
 // the Simulation (simulation.h) compiles robot + world into one mjModel.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sarnwalk::sim {
@@ -61,6 +63,24 @@ inline const TerrainSection* SectionAt(const CourseWorld& w, double x) {
     if (x >= s.x0 && x < s.x1) return &s;
   }
   return nullptr;
+}
+
+// the kinds of stretch, in the order of the series column `terrain_truth` (experiment/trial.cc)
+// and of importance: a stretch of a later kind ahead matters more to a controller than one of an
+// earlier kind.
+inline constexpr std::array<std::string_view, 5> kStretchKinds = {"flat", "rough", "stairs",
+                                                                  "obstacle", "gap"};
+
+// the truth a terrain estimator is scored against: of the stretches overlapping [x, x + ahead],
+// the index in kStretchKinds of the most important kind; -1 if no listed stretch overlaps.
+inline int TerrainTruth(const CourseWorld& w, double x, double ahead) {
+  int truth = -1;
+  for (const auto& s : w.sections) {
+    if (s.x1 <= x || s.x0 >= x + ahead) continue;
+    const auto kind = std::find(kStretchKinds.begin(), kStretchKinds.end(), s.kind);
+    truth = std::max(truth, static_cast<int>(kind - kStretchKinds.begin()));
+  }
+  return truth;
 }
 
 // whether the rear-body centre at (x, y, z) has reached the course's goal: the goal line, or out

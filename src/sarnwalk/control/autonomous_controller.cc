@@ -1,8 +1,5 @@
 #include "sarnwalk/control/autonomous_controller.h"
 
-#include "sarnwalk/common/names.h"
-#include "sarnwalk/forward_model/forward_model.h"
-
 namespace sarnwalk::control {
 namespace {
 

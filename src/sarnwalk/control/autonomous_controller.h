@@ -2,12 +2,13 @@
 // The autonomous controller (own addition, beyond the paper): the adaptive controller
 // (adaptive_controller.h) with the gait and the backbone mode chosen by the robot itself. In the
 // paper a person picks them per course; here the terrain-state estimator (terrain_estimator.h)
-// reads the six forward models' errors and the front range sensors every tick, and each of its
-// four situations has a gait and a backbone mode (behaviour.h, the `autonomous` section):
+// reads the six forward models' errors, the front range sensors and the body pitch every tick,
+// and each of its four situations has a gait and a backbone mode (behaviour.h, the `autonomous`
+// section):
 //
 //   situation  meaning                                   default gait / backbone mode
 //   flat       none of the others                        wave / climb
-//   step       an obstacle or a step ahead               wave / climb
+//   step       an obstacle or a step ahead, or climbing  wave / climb
 //   gap        the ground lost under the front legs      caterpillar / gap
 //   rough      every leg's prediction poor               tetrapod / climb
 //
@@ -31,7 +32,8 @@ namespace sarnwalk::control {
 class AutonomousController final : public Controller {
  public:
   // config.gait and config.reflex.backbone are not used (the flat behaviour starts); the rest as
-  // for the adaptive controller. Throws UserError as it does, or for a bad `terrain` value.
+  // for the adaptive controller. Throws UserError as it does, or for a bad `terrain` or
+  // `autonomous` value.
   explicit AutonomousController(const ControllerConfig& config);
 
   std::string_view name() const override { return "autonomous"; }

@@ -1,6 +1,5 @@
 #include "sarnwalk/experiment/trial.h"
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -28,12 +27,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // ranges and choices: the reflex, gap, climb and heading sections, the backbone mode, the control
 // period); the walking direction is always forward.
 void CheckController(const std::string& name, const std::string& gait) {
-  const auto& controllers = control::ControllerRegistry();
-  if (std::none_of(controllers.begin(), controllers.end(),
-                   [&](const control::ControllerEntry& c) { return c.name == name; })) {
-    throw UserError("unknown controller '" + name + "'; valid: " + control::ControllerNames());
-  }
-  neural::GaitMi(gait);  // throws for an unknown gait, listing the gaits
+  control::FindController(name);  // throws for an unknown name, listing the controllers
+  neural::GaitMi(gait);           // throws for an unknown gait, listing the gaits
 }
 
 // what a trial records of one tick besides the controller's signals.
@@ -103,9 +98,10 @@ constexpr control::Signal<TickSample> kTickSignals[] = {
      .read = [](const TickSample& s, int m) { return (*s.command)[m]; },
      .index_names = control::kPerMotor},
     {.name = "terrain_truth",
-     .meaning = "the terrain under and up to 0.25 m ahead of the front body, from the course's "
-                "listed stretches (the mixed course): 0 flat, 1 rough, 2 stairs, 3 obstacle, 4 gap, "
-                "the later of two; -1 = none listed",
+     .meaning =
+         "the terrain under and up to 0.25 m ahead of the front body, from the course's "
+         "listed stretches (the mixed course): 0 flat, 1 rough, 2 stairs, 3 obstacle, 4 gap, "
+         "the later of two; -1 = none listed",
      .read = [](const TickSample& s, int) { return static_cast<double>(s.terrain_truth); }},
 };
 
@@ -177,10 +173,7 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
 
 void TrialRun::Record(const MotorCommand& command) {
   row_.clear();
-  const int truth =
-      world_.sections.empty()
-          ? -1
-          : sim::TerrainTruth(world_, sim_.data()->xpos[3 * sim_.front_body_id()], kTruthAhead);
+  const int truth = sim::TerrainTruth(world_, FrontX(), kTruthAhead);  // -1 without sections
   control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command, truth}, row_);
   controller_->AppendSignals(row_);
   if (p_.record_series) r_.series.rows.push_back(row_);
@@ -243,11 +236,12 @@ TrialResult TrialRun::Summary() const {
   return r;
 }
 
+double TrialRun::FrontX() const { return sim_.data()->xpos[3 * sim_.front_body_id()]; }
+
 void TrialRun::WriteEnd(TrialResult& r) const {
   metrics_.WriteTo(frame_, r);
   r.warnings = sim_.warning_count();
-  const double front_x = sim_.data()->xpos[3 * sim_.front_body_id()];
-  const sim::TerrainSection* section = sim::SectionAt(world_, front_x);
+  const sim::TerrainSection* section = sim::SectionAt(world_, FrontX());
   r.end_section = section ? section->kind : "";
 }
 

@@ -207,6 +207,7 @@ class TrialRun {
   void Record(const MotorCommand& command);
   bool Advance(const MotorCommand& command);  // the tick after the command
   void WriteEnd(TrialResult& r) const;        // the metrics and the end of the run into r
+  double FrontX() const;  // m, the front body's centre along x (the terrain truth's reference)
 
   const TrialParams& p_;
   const TrialHooks& hooks_;

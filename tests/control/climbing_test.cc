@@ -56,5 +56,30 @@ TEST(Climbing, StanceLiftOnMiddleAndHindLegsSwingReachOnAll) {
   EXPECT_EQ(out.tc_offset_deg[kL2], 40.0);
 }
 
+// level_gain 200 deg/rad from 0.05 rad, capped at 45 deg, FTi 1.3 per degree, middle legs x 0.5:
+// at a pitch of 0.15 rad L = 200 x 0.10 = 20 deg (hind CTr + 20, FTi + 26; middle + 10, + 13); at
+// 0.5 rad L = min(90, 45) = 45; nose down or level: nothing.
+TEST(Climbing, LevelingPushesTheRearLegsByThePitch) {
+  ClimbLegParams p;
+  p.level_gain = 200.0;
+  p.level_pitch = 0.05;
+  p.level_max = 45.0;
+  p.level_fti = 1.3;
+  p.level_middle = 0.5;
+  EXPECT_NEAR(LevelingPush(p, 0.15), 20.0, 1e-9);
+  EXPECT_EQ(LevelingPush(p, 0.5), 45.0);
+  EXPECT_EQ(LevelingPush(p, 0.05), 0.0);
+  EXPECT_EQ(LevelingPush(p, -0.3), 0.0);
+  neural::LegAdaptation out;
+  out.ctr_offset_deg.fill(1.0);
+  for (int i = 0; i < kNumLegs; ++i) AddLeveling(p, static_cast<Leg>(i), 0.15, out);
+  EXPECT_EQ(out.ctr_offset_deg[kR0], 1.0);  // the front legs: nothing
+  EXPECT_EQ(out.fti_offset_deg[kL0], 0.0);
+  EXPECT_NEAR(out.ctr_offset_deg[kR1], 11.0, 1e-9);
+  EXPECT_NEAR(out.fti_offset_deg[kL1], 13.0, 1e-9);
+  EXPECT_NEAR(out.ctr_offset_deg[kL2], 21.0, 1e-9);
+  EXPECT_NEAR(out.fti_offset_deg[kR2], 26.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace sarnwalk::control

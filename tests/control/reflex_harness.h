@@ -23,7 +23,8 @@ struct Harness {
   ClimbParams climb;
   BackboneMode mode = BackboneMode::kNone;
   ReflexRule rule = ReflexRule::kDeadBand;
-  double mi = 0.06;  // the tetrapod gait's
+  double mi = 0.06;    // the tetrapod gait's
+  double pitch = 0.0;  // the body pitch of every tick, rad
   neural::LegAdaptation out;
 
   void Tick(const Legs& rf, const Legs& fc, const Legs& ctr, std::array<double, 2> range = {0, 0}) {
@@ -31,7 +32,7 @@ struct Harness {
       reflexes_.emplace(ReflexSetup{mode, reflex.climb_legs, gap, climb, reflex.listen_only},
                         MakeReflexRule(rule, reflex, mi));
     }
-    reflexes_->Step({rf, fc, ctr, range}, out);
+    reflexes_->Step({rf, fc, ctr, range, pitch}, out);
   }
   const ReflexState& state() const { return reflexes_->state(); }
   const LegReflexState& leg(Leg l) const { return state().legs[l]; }

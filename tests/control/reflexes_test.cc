@@ -399,6 +399,30 @@ TEST(Reflexes, StanceLiftAfterAnElevatedSwingInClimbMode) {
   }
 }
 
+// own addition: in climb mode the middle and hind legs in stance push by the body pitch (climbing.h
+// LevelingPush, checked there); not in swing, not in another mode, not when only listening.
+TEST(Reflexes, LevelingInTheStanceOfTheRearLegsInClimbModeOnly) {
+  for (BackboneMode mode : {BackboneMode::kClimb, BackboneMode::kNone, BackboneMode::kGap}) {
+    for (bool listen : {false, true}) {
+      Harness h;
+      h.mode = mode;
+      h.reflex.listen_only = listen;
+      h.pitch = 0.2;
+      Legs ctr = All(-1.0);  // stance, except R2 in swing
+      ctr[kR2] = 0.5;
+      h.Tick(All(1.0), All(1.0), ctr);  // prediction = contact: no searching, no elevation
+      const auto& p = h.reflex.climb_legs;
+      const double push = mode == BackboneMode::kClimb && !listen ? LevelingPush(p, 0.2) : 0.0;
+      ASSERT_GT(LevelingPush(p, 0.2), 0.0);  // on by default
+      EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
+      EXPECT_EQ(h.out.ctr_offset_deg[kL2], push);
+      EXPECT_EQ(h.out.fti_offset_deg[kL2], p.level_fti * push);
+      EXPECT_EQ(h.out.ctr_offset_deg[kR1], p.level_middle * push);
+      EXPECT_EQ(h.out.ctr_offset_deg[kR2], 0.0);  // in swing
+    }
+  }
+}
+
 TEST(Reflexes, AutoIsTheForwardModelsOwnRuleAndNoModelsTheDeadBandRule) {
   ReflexParams p;
   EXPECT_EQ(ResolveReflexRule(p, "sarn"), ReflexRule::kDeadBand);

@@ -201,7 +201,7 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     // without forward models every prediction equals the contact: no error, no leg reflexes; the
     // range-sensor backbone control (climb mode) still acts, so both conditions share it
     const auto& rf = has_forward_models() ? rf_ : sensors.foot_contact;
-    input_ = {rf, sensors.foot_contact, ctr_, sensors.front_range};
+    input_ = {rf, sensors.foot_contact, ctr_, sensors.front_range, sensors.body_rpy[1]};
     reflexes_.Step(input_, adaptation_);
     if (ticks_ < params_.settle.reflex_off_ticks) adaptation_ = neural::LegAdaptation{};
   }

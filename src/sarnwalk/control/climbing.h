@@ -15,8 +15,20 @@
 //   swing reach:  while elevating (the elevated swing and the stance after it) the leg's TC
 //                 forward limit moves elevate_tc deg forward (middle legs x elevate_tc_middle): a
 //                 foot that hit a face is put down well on top instead of on the edge.
-//   Both only in climb mode: on rough ground the stance lift cut the distance walked
-//   (measurements: docs/reflexes.md).
+//   leveling:     a middle or hind leg in stance adds, from the body pitch theta (+ = nose up),
+//                   L = min(level_gain max(theta - level_pitch, 0), level_max)    (deg)
+//                 CTr + m L (pushed down) and FTi + m level_fti L (extended), m = level_middle
+//                 for the middle legs, 1 for the hind legs. A trunk pitched nose-up by theta has
+//                 its rear legs about l sin(theta) lower than its front legs (l the leg spacing):
+//                 on a tread shorter than the trunk the front legs stand a riser higher, the
+//                 belly rests on the edge between, and the rear legs hang short of their ground.
+//                 The pitch says how much further they must reach, whatever the riser or tread.
+//                 The middle legs, ahead of the rear body's centre, raise the nose as they push,
+//                 so they take a smaller share.
+//   All three only in climb mode: on rough ground the stance lift cut the distance walked
+//   (measurements: docs/reflexes.md). The leveling reads no forward model, so it acts in the
+//   control condition too.
+#include <algorithm>
 #include <array>
 
 #include "sarnwalk/common/amos2.h"
@@ -48,6 +60,11 @@ struct ClimbLegParams {
   double elevate_stance_ctr = 25.0;  // deg, the stance lift (+ = down)
   double elevate_tc = 40.0;          // deg, the swing reach
   double elevate_tc_middle = 1.0;    // factor on elevate_tc for the middle legs
+  double level_gain = 200.0;         // deg per rad of pitch, the leveling
+  double level_pitch = 0.05;         // rad, the pitch it starts from
+  double level_max = 45.0;           // deg, its largest CTr push
+  double level_fti = 1.3;            // FTi extension per degree of CTr push
+  double level_middle = 0.5;         // factor for the middle legs
 
   template <class V>
   void Visit(V& v) {
@@ -65,6 +82,20 @@ struct ClimbLegParams {
               "swing and the stance after it (backbone climb only)"});
     v("elevate_tc_middle", elevate_tc_middle,
       {.lo = 0.0, .hi = 2.0, .doc = "factor on elevate_tc for the middle legs"});
+    v("level_gain", level_gain,
+      {.unit = "deg/rad",
+       .lo = 0.0,
+       .hi = 1000.0,
+       .doc = "own addition: CTr push of a middle or hind stance leg per rad of nose-up body "
+              "pitch beyond level_pitch (backbone climb only; 0 = off)"});
+    v("level_pitch", level_pitch,
+      {.unit = "rad", .lo = 0.0, .hi = 1.0, .doc = "body pitch the leveling starts from"});
+    v("level_max", level_max,
+      {.unit = "deg", .lo = 0.0, .hi = 60.0, .doc = "largest CTr push of the leveling"});
+    v("level_fti", level_fti,
+      {.lo = 0.0, .hi = 3.0, .doc = "FTi extension of the leveling per degree of CTr push"});
+    v("level_middle", level_middle,
+      {.lo = 0.0, .hi = 2.0, .doc = "factor on the leveling for the middle legs"});
   }
 };
 
@@ -81,6 +112,20 @@ double StepClimbing(const ClimbParams& p, const ReflexInput& in, ClimbState& s);
 inline void AddStanceLift(const ClimbLegParams& p, Leg leg, const LegReflexState& s,
                           neural::LegAdaptation& out) {
   if (s.elevating && LegPosition(leg) > 0) out.ctr_offset_deg[leg] += p.elevate_stance_ctr;
+}
+
+// L, the leveling's CTr push (deg) at body pitch `pitch` (rad).
+inline double LevelingPush(const ClimbLegParams& p, double pitch) {
+  return std::min(p.level_gain * std::max(pitch - p.level_pitch, 0.0), p.level_max);
+}
+
+// the leveling of stance leg `leg` (after the stance lift).
+inline void AddLeveling(const ClimbLegParams& p, Leg leg, double pitch,
+                        neural::LegAdaptation& out) {
+  if (LegPosition(leg) == 0) return;
+  const double push = (LegPosition(leg) == 1 ? p.level_middle : 1.0) * LevelingPush(p, pitch);
+  out.ctr_offset_deg[leg] += push;
+  out.fti_offset_deg[leg] += p.level_fti * push;
 }
 
 // the swing reach of leg `leg` (after its elevation).

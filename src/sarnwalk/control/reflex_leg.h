@@ -31,6 +31,7 @@ struct ReflexInput {
   LegValues fc{};                       // FC, the real contact, [0, 1]
   LegValues ctr_premotor{};             // m_C, the CTr efference copies RF was predicted from
   std::array<double, 2> front_range{};  // range sensors right, left (1 = near; climbing.h)
+  double pitch = 0;                     // body pitch, rad (+ = nose up; climbing.h leveling)
 };
 
 // the accumulators of one leg that every rule keeps (a rule's own state is in its unit).

@@ -66,12 +66,15 @@ void AccumulateLeg(const ReflexInput& in, Leg leg, Rule& rule, LegReflexState& s
 
 // step 2 for one leg outside gap mode: the rule's offsets, with the climb mode's additions.
 template <class Rule>
-void ActLeg(const ReflexSetup& setup, Leg leg, const Rule& rule, LegReflexState& s,
-            neural::LegAdaptation& out) {
+void ActLeg(const ReflexSetup& setup, const ReflexInput& in, Leg leg, const Rule& rule,
+            LegReflexState& s, neural::LegAdaptation& out) {
   const bool climb = setup.mode == BackboneMode::kClimb;
   if (!s.swing) {
     rule.Search(leg, s, out);
-    if (climb) AddStanceLift(setup.climb_legs, leg, s, out);
+    if (climb) {
+      AddStanceLift(setup.climb_legs, leg, s, out);
+      AddLeveling(setup.climb_legs, leg, in.pitch, out);
+    }
   }
   rule.Elevate(leg, s, out);
   if (climb) AddSwingReach(setup.climb_legs, leg, s, out);
@@ -88,7 +91,8 @@ void StepReflexes(const ReflexSetup& setup, const ReflexInput& in, Rule& rule, R
   if (setup.mode == BackboneMode::kGap) {
     bj = StepGapCrossing(setup.gap, state.legs, state.gap, out);
   } else {
-    for (int i = 0; i < kNumLegs; ++i) ActLeg(setup, static_cast<Leg>(i), rule, state.legs[i], out);
+    for (int i = 0; i < kNumLegs; ++i)
+      ActLeg(setup, in, static_cast<Leg>(i), rule, state.legs[i], out);
     if (setup.mode == BackboneMode::kClimb) bj = StepClimbing(setup.climb, in, state.climb);
   }
   if (setup.listen_only) {

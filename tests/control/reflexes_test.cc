@@ -407,13 +407,14 @@ TEST(Reflexes, LevelingInTheStanceOfTheRearLegsInClimbModeOnly) {
       Harness h;
       h.mode = mode;
       h.reflex.listen_only = listen;
+      h.reflex.climb_legs.level_gain = 200.0;  // the obstacle and stairs courses' (off by default)
       h.pitch = 0.2;
       Legs ctr = All(-1.0);  // stance, except R2 in swing
       ctr[kR2] = 0.5;
       h.Tick(All(1.0), All(1.0), ctr);  // prediction = contact: no searching, no elevation
       const auto& p = h.reflex.climb_legs;
       const double push = mode == BackboneMode::kClimb && !listen ? LevelingPush(p, 0.2) : 0.0;
-      ASSERT_GT(LevelingPush(p, 0.2), 0.0);  // on by default
+      ASSERT_GT(LevelingPush(p, 0.2), 0.0);
       EXPECT_EQ(h.out.ctr_offset_deg[kR0], 0.0);
       EXPECT_EQ(h.out.ctr_offset_deg[kL2], push);
       EXPECT_EQ(h.out.fti_offset_deg[kL2], p.level_fti * push);

@@ -1,8 +1,11 @@
 // The stairs (5 risers of 0.08 m, goal 0.5 m beyond the last) and the paper's 0.15 m obstacle
 // (Fig. 8), seeds 1..n of the seeded start: with the forward models' elevation reflex, the stance
-// lift and the swing reach after an elevated swing (climbing.h, own additions) the SARN controller
-// gets on top in most trials, the control condition (no forward-model reflexes) in none.
+// lift and the swing reach after an elevated swing, and the leveling (climbing.h, own additions;
+// the leveling acts in the control condition too), the SARN controller gets on top in most
+// trials, the control condition (no forward-model reflexes) in none.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "support/adaptive_trial.h"
 
@@ -11,18 +14,44 @@ namespace {
 
 TEST(Climb, OnlyTheForwardModelsClimbTheStairs) {
   const testing::Successes n = testing::CompareOverSeeds({.course = "stairs", .duration = 400}, 5);
-  EXPECT_GE(n.sarn, 3);  // measured: 4 of 5 (seed 3 fails)
+  EXPECT_GE(n.sarn, 3);  // measured: 5 of 5 (with the heading hold and the leveling)
   EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the first riser
-  // measured: 1 of 5 on MuJoCo 4.0.1 (seed 4 turns about 90 degrees on a tread and topples off its
-  // side at 249 s); none on MuJoCo 2.2.2
+  // measured: none; before the heading hold 1 of 5 (seed 4 turned about 90 degrees on a tread and
+  // toppled off its side)
   EXPECT_LE(n.sarn_falls, 1);
 }
 
 TEST(Climb, OnlyTheForwardModelsClimbA15cmObstacle) {
   const testing::Successes n = testing::CompareOverSeeds({.course = "obstacle"}, 4);
-  EXPECT_GE(n.sarn, 3);  // measured: 4 of 4
+  EXPECT_GE(n.sarn, 3);  // measured: 3 of 4 (seed 1 times out)
   EXPECT_EQ(n.none, 0);  // measured: 0 of 4, stuck at the face
   EXPECT_EQ(n.sarn_falls, 0);
+}
+
+// stairs with 0.30 m treads, shorter than the trunk: with the stairs course's leveling (the rear
+// legs push by the nose-up pitch, climbing.h) SARN gets on top; without it the rear body rests on
+// the first riser's edge until the time-out. Measured in `experiment generalization`, seeds 1-10:
+// 10 of 10 with it, 0 of 10 (all time-outs) without.
+TEST(Climb, TheLevelingTakesStairsWithTreadsShorterThanTheTrunk) {
+  for (int seed = 1; seed <= 2; ++seed) {
+    TrialParams p = TrialDefaultsFor("stairs");
+    ASSERT_GT(p.reflex.climb_legs.level_gain, 0.0);  // the stairs course's default
+    p.course_params = {"tread=0.3"};
+    p.controller = "adaptive";
+    p.forward_model = "sarn";
+    p.seed = static_cast<std::uint64_t>(seed);
+    p.duration = 400.0;
+    p.stop_at_goal = true;
+    p.models = LoadOrTrainModels("sarn", "", testing::RobotXml());
+    const TrialResult with = RunTrial(p, testing::RobotXml());
+    p.reflex.climb_legs.level_gain = 0.0;
+    const TrialResult without = RunTrial(p, testing::RobotXml());
+    std::printf("tread 0.30 seed %d: with %d (%.1f s), without %d (%.2f m)\n", seed, with.success,
+                with.traverse_time_s, without.success, without.distance_m);
+    EXPECT_TRUE(with.success) << "seed " << seed << ": " << with.reason;
+    EXPECT_FALSE(without.success) << "seed " << seed;
+    EXPECT_FALSE(without.fell) << "seed " << seed << ": " << without.reason;
+  }
 }
 
 }  // namespace

@@ -27,7 +27,9 @@
 //                 so they take a smaller share.
 //   All three only in climb mode: on rough ground the stance lift cut the distance walked
 //   (measurements: docs/reflexes.md). The leveling reads no forward model, so it acts in the
-//   control condition too.
+//   control condition too. It is off by default and on in the obstacle and stairs courses'
+//   defaults (sim/course_registry.cc): where gaps are walked in climb mode (the mixed course) a
+//   trunk whose hind legs step into a gap pitches up too, and the push tips it over backwards.
 #include <algorithm>
 #include <array>
 
@@ -60,7 +62,7 @@ struct ClimbLegParams {
   double elevate_stance_ctr = 25.0;  // deg, the stance lift (+ = down)
   double elevate_tc = 40.0;          // deg, the swing reach
   double elevate_tc_middle = 1.0;    // factor on elevate_tc for the middle legs
-  double level_gain = 200.0;         // deg per rad of pitch, the leveling
+  double level_gain = 0.0;           // deg per rad of pitch, the leveling (courses: 200)
   double level_pitch = 0.05;         // rad, the pitch it starts from
   double level_max = 45.0;           // deg, its largest CTr push
   double level_fti = 1.3;            // FTi extension per degree of CTr push

@@ -38,15 +38,22 @@ const std::vector<CourseEntry>& CourseRegistry() {
         .backbone = "none",
         .sets = {"reflex.search_ctr_gain=3", "reflex.search_fti_gain=3", "reflex.search_ctr_max=45",
                  "reflex.search_fti_max=60"}}},
-      // slow wave gait and reactive backbone control for climbing
+      // slow wave gait and reactive backbone control for climbing, and the leveling
+      // (control/climbing.h; docs/reflexes.md, "Leveling"): the rear legs push by the nose-up
+      // pitch, so the rear body rides over a riser's edge. Chosen on the tuning seeds 1000-1004
+      // (14 settings); on the evaluation seeds it raised the 0.15 m obstacle from 7 to 9 of 10,
+      // the 0.10 m riser from 6 to 9 and the 0.30 and 0.35 m treads from 0 to 10.
       {"obstacle",
        &MakeObstacleCourse,
-       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
+       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5", "reflex.level_gain=200"}}},
       {"stairs",
        &MakeStairsCourse,
-       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},
+       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5", "reflex.level_gain=200"}}},
       // every kind of terrain in one run: the wave gait with the climb mode, the one fixed choice
-      // that crossed it in 20 of 20 (docs/mixed.md measures each gait with each backbone mode)
+      // that crossed it in 20 of 20 (docs/mixed.md measures each gait with each backbone mode).
+      // No leveling: the mixed course's gaps are walked in climb mode too, and when the hind legs
+      // step into a gap the trunk pitches nose-up; the leveling's push then tipped it over
+      // backwards (the wave gait 14 of 20 with 6 falls against 20 of 20, seeds 1-20).
       {"mixed",
        &MakeMixedCourse,
        {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5"}}},

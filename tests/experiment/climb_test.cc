@@ -16,8 +16,8 @@ TEST(Climb, OnlyTheForwardModelsClimbTheStairs) {
   const testing::Successes n = testing::CompareOverSeeds({.course = "stairs", .duration = 400}, 5);
   EXPECT_GE(n.sarn, 3);  // measured: 5 of 5 (with the heading hold and the leveling)
   EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the first riser
-  // measured: none; before the heading hold 1 of 5 (seed 4 turned about 90 degrees on a tread and
-  // toppled off its side)
+  // measured: none; on MuJoCo 4.0.1 before the heading hold and the leveling 1 of 5 (seed 4 turned
+  // about 90 degrees on a tread and toppled off its side)
   EXPECT_LE(n.sarn_falls, 1);
 }
 

@@ -115,8 +115,10 @@ TEST(TerrainEstimator, AStepAheadComesBeforeAGapAndAGapBeforeRoughGround) {
   EXPECT_EQ(est.Step(rough), Terrain::kRough);
   EXPECT_EQ(est.Step(gap), Terrain::kGap);
   EXPECT_EQ(est.Step(face), Terrain::kStep);
-  EXPECT_EQ(est.Step(Input(0.1, 0.0, 0.0)), Terrain::kFlat);       // nothing left
-  EXPECT_EQ(est.Step(Input(0.0, 0.0, 0.0), 0.2), Terrain::kStep);  // pitched nose-up: climbing
+  EXPECT_EQ(est.Step(Input(0.1, 0.0, 0.0)), Terrain::kFlat);  // nothing left
+  ReflexInput pitched = Input(0.0, 0.0, 0.0);
+  pitched.pitch = 0.2;
+  EXPECT_EQ(est.Step(pitched), Terrain::kStep);  // pitched nose-up: climbing
   EXPECT_TRUE(!est.evidence(Terrain::kFlat));
 }
 

@@ -82,8 +82,8 @@ void AutonomousController::Apply(Terrain t) {
 const MotorCommand& AutonomousController::Step(const SensorFrame& sensors) {
   const MotorCommand& command = inner_.Step(sensors);
   if (ticks_ >= quiet_ticks_) {
-    const Terrain t = estimator_.Step(inner_.reflex_input(), sensors.body_rpy[1]);
-    if (t != applied_) Apply(t);  // acts from the next tick on
+    const Terrain t = estimator_.Step(inner_.reflex_input());  // this tick's, pitch included
+    if (t != applied_) Apply(t);                               // acts from the next tick on
   }
   ++ticks_;
   return command;

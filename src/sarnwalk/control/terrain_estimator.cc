@@ -32,7 +32,7 @@ void TerrainEstimator::Reset() {
   state_ = Terrain::kFlat;
 }
 
-Terrain TerrainEstimator::Step(const ReflexInput& in, double pitch) {
+Terrain TerrainEstimator::Step(const ReflexInput& in) {
   double abs_error = 0;
   for (int i = 0; i < kNumLegs; ++i) abs_error += std::fabs(in.rf[i] - in.fc[i]);
   double front = 0, others = 0;
@@ -43,7 +43,7 @@ Terrain TerrainEstimator::Step(const ReflexInput& in, double pitch) {
   loss_ = a_loss_ * loss_ + (1.0 - a_loss_) * (front / 2.0 - others / 4.0);
 
   std::array<bool, kKinds> evident{};
-  evident[static_cast<int>(Terrain::kStep)] = range_ >= p_.step_on || pitch >= p_.climb_pitch;
+  evident[static_cast<int>(Terrain::kStep)] = range_ >= p_.step_on || in.pitch >= p_.climb_pitch;
   evident[static_cast<int>(Terrain::kGap)] = loss_ >= p_.gap_on;
   evident[static_cast<int>(Terrain::kRough)] = error_ >= p_.rough_on;
   state_ = Terrain::kFlat;

@@ -25,7 +25,7 @@
 // first of step, gap, rough whose evidence counted within the last hold_<situation> s, else flat: a
 // situation is entered as soon as its evidence counts and left hold_<situation> s after it last did
 // (the hysteresis). Without forward models Delta is 0, so only step is ever seen. The pitch is the
-// body's inclination sensor (SensorFrame::body_rpy[1], + = nose up).
+// body's inclination sensor (ReflexInput::pitch, from SensorFrame::body_rpy[1], + = nose up).
 #include <array>
 #include <string>
 #include <string_view>
@@ -113,9 +113,9 @@ class TerrainEstimator {
 
   // back to flat, signals at 0.
   void Reset();
-  // one tick from what the reflexes stepped on (RF, FC, the range sensors) and the body pitch
-  // (rad, + = nose up); returns the state.
-  Terrain Step(const ReflexInput& in, double pitch = 0.0);
+  // one tick from what the reflexes stepped on (RF, FC, the range sensors, the body pitch);
+  // returns the state.
+  Terrain Step(const ReflexInput& in);
 
   Terrain state() const { return state_; }
   double range_envelope() const { return range_; }  // R

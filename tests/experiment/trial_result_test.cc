@@ -1,4 +1,5 @@
-// The result's field list (trial_result.h): JSON both ways, the table columns and cells.
+// The result's field list (trial_result.h): JSON both ways, the table columns and cells, the
+// failure text.
 #include "sarnwalk/experiment/trial_result.h"
 
 #include <gtest/gtest.h>
@@ -62,6 +63,17 @@ TEST(TrialResult, TableColumnsAndCells) {
   EXPECT_EQ(ResultTableCells(r),
             (std::vector<std::string>{"ok", "0", "", "0.7271396353", "1",
                                       "fell: body tilt beyond 60 deg", "gap"}));
+}
+
+TEST(TrialResult, FailureTextGivesTheReasonOrTheTimeOut) {
+  TrialResult r;
+  r.sim_time_s = 300.018;
+  EXPECT_EQ(FailureText(r), "timeout: goal not reached in 300.018 s");
+  r.reason = "fell: body tilt beyond 60 deg";
+  EXPECT_EQ(FailureText(r), "fell: body tilt beyond 60 deg");
+  r.success = true;
+  r.reason = "";
+  EXPECT_EQ(FailureText(r), "");
 }
 
 }  // namespace

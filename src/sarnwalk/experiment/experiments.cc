@@ -405,9 +405,7 @@ std::string TrialsCsv(const ExperimentResult& result) {
     for (const auto& l : labels) out += "," + s["labels"].value(l, "");
     out += "," + number(Json(s, "seed"));
     TrialResult r = ResultFromJson(s);
-    if (r.reason.empty() && !r.success) {  // ran to the end without reaching the goal
-      r.reason = "timeout: goal not reached in " + number(r.sim_time_s) + " s";
-    }
+    if (!r.success) r.reason = FailureText(r);
     for (std::string cell : ResultTableCells(r)) {
       for (char& ch : cell) {
         if (ch == ',' || ch == '\n' || ch == '"') ch = ';';

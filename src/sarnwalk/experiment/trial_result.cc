@@ -95,4 +95,10 @@ std::vector<std::string> ResultTableCells(const TrialResult& result) {
   return cells.cells;
 }
 
+std::string FailureText(const TrialResult& result) {
+  if (result.success) return "";
+  if (!result.reason.empty()) return result.reason;
+  return "timeout: goal not reached in " + FormatNumber(result.sim_time_s) + " s";
+}
+
 }  // namespace sarnwalk::experiment

@@ -109,4 +109,8 @@ std::vector<std::string> ResultTableColumns();
 // 1 / 0, text as it is.
 std::vector<std::string> ResultTableCells(const TrialResult& result);
 
+// why an unsuccessful trial failed: its reason, or for one that ran to the end without reaching
+// the goal "timeout: goal not reached in T s" (T its simulated time); "" for a success.
+std::string FailureText(const TrialResult& result);
+
 }  // namespace sarnwalk::experiment

@@ -29,6 +29,13 @@ constexpr double kPaperTick = 0.037;   // s, the paper's time step
 
 double Param(const FigureWalk& w, const char* name) { return w.summary["course_params"][name]; }
 
+// "<done> (seed 1, T s" for a success (T the traverse time), "failed (seed 1, <why>" otherwise; the
+// caller closes the parenthesis.
+std::string WalkOutcome(const experiment::TrialResult& r, const char* done) {
+  return r.success ? Format("%s (seed 1, %.1f s", done, r.traverse_time_s)
+                   : "failed (seed 1, " + experiment::FailureText(r);
+}
+
 std::vector<Panel> Rough(FigureContext& c) {
   experiment::TrialParams p = WalkParams(c, "rough", 300.0);
   const FigureWalk first = RunWalk(c, p, "fig6", "rough", false);
@@ -169,10 +176,10 @@ std::vector<Panel> Gap(FigureContext& c) {
                    {"max_backbone_deg_gap2", Num(e.max2_deg)},
                    {"backbone_start_deg", normal_deg}};
   cross.measured = Format(
-      "%s (seed 1, %.1f s, platforms %.2f m high); highest backbone angle %.1f deg at the "
-      "first gap, %.1f deg at the second (%.1f at the start)",
-      w.result.success ? "crossed both gaps" : ("failed: " + w.result.reason).c_str(),
-      w.result.traverse_time_s, Param(w, "height"), e.max1_deg, e.max2_deg, normal_deg);
+      "%s, platforms %.2f m high); highest backbone angle %.1f deg at the first gap, %.1f deg "
+      "at the second (%.1f at the start)",
+      WalkOutcome(w.result, "crossed both gaps").c_str(), Param(w, "height"), e.max1_deg,
+      e.max2_deg, normal_deg);
   cross.verdict = w.result.success && smaller ? Verdict::kReproduced
                   : w.result.success          ? Verdict::kPartly
                                               : Verdict::kNotReproduced;
@@ -252,11 +259,8 @@ Panel Climb(FigureContext& c, const std::string& course, const std::string& pape
                    {"backbone_max_deg", hi},
                    {"backbone_min_deg", lo},
                    {"backbone_start_deg", normal}};
-  panel.measured = Format(
-      "%s (seed 1, %.1f s); backbone between %.1f and %.1f deg (%.1f at the "
-      "start)",
-      w.result.success ? "climbed" : ("failed: " + w.result.reason).c_str(),
-      w.result.traverse_time_s, lo, hi, normal);
+  panel.measured = Format("%s); backbone between %.1f and %.1f deg (%.1f at the start)",
+                          WalkOutcome(w.result, "climbed").c_str(), lo, hi, normal);
   const bool tilts = hi > normal + 5.0 && lo < normal - 2.0;
   panel.verdict = w.result.success && tilts ? Verdict::kReproduced
                   : w.result.success        ? Verdict::kPartly
@@ -344,7 +348,9 @@ Panel GapControlWalks(FigureContext& c, double wide) {
     return Format(
         "%.2f m: %s, at least %d feet on the ground and pitch at most %.1f deg while a "
         "foot is over the gap",
-        width, g.walk.result.success ? "crossed" : ("failed: " + g.walk.result.reason).c_str(),
+        width,
+        g.walk.result.success ? "crossed"
+                              : ("failed: " + experiment::FailureText(g.walk.result)).c_str(),
         g.min_feet, g.max_pitch_deg);
   };
   p.measured = "no forward model, seed 1, caterpillar gait: " + describe(narrow, 0.15) + "; " +

@@ -107,7 +107,7 @@ def generalization(folder, result, out="plot.png"):
     """one panel per family: success rate against the swept value, per forward model"""
     conds = result["conditions"]
     families = result["summary"]["families"]
-    cols = 4
+    cols = max(1, min(4, len(families)))  # --family may choose fewer than four
     rows = math.ceil(len(families) / cols)
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.0 * rows), squeeze=False)
     models = list(dict.fromkeys(c["forward_model"] for c in conds))
@@ -144,7 +144,8 @@ def generalization(folder, result, out="plot.png"):
     fig.suptitle("Generalization: %d seed(s) per value; %d of %d families meet SARN's targets"
                  % (n, result["summary"]["families_met"], result["summary"]["families_total"]),
                  fontsize=10)
-    fig.tight_layout(rect=(0, 0.04, 1, 0.97))
+    height = 3.0 * rows  # inches: the legend and the title keep their room with one row too
+    fig.tight_layout(rect=(0, 0.36 / height, 1, 1 - 0.27 / height))
     fig.savefig(f"{folder}/{out}", dpi=90)
 
 

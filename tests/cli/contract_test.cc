@@ -58,6 +58,9 @@ const std::vector<BadInput>& Cases() {
       {"experiment behaviours --out out --trials 1e3", "--trials: expects a decimal integer"},
       {"experiment behaviours --out out --set seed=3", "seed"},
       {"experiment elastic-terrain --out out --param elasticity=2", "elasticity"},
+      {"experiment generalization --out out --family stairs", "unknown family 'stairs'; valid: "},
+      {"experiment behaviours --out out --family two-gap",
+       "--family is not an option of behaviours"},
       {"experiment behaviours --out out --model missing.txt", "cannot read file 'missing.txt'"},
   };
   return cases;

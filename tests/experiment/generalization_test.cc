@@ -84,6 +84,29 @@ TEST(GeneralizationExperiment, PlansEveryFamilyValueKindAndSeed) {
             (std::vector<std::string>{"height=0.04", "layer=0.03"}));
 }
 
+// --family: only the named families, in the list's order; an unknown name is refused with the list;
+// an experiment without families refuses the option.
+TEST(GeneralizationExperiment, PlansOnlyTheChosenFamilies) {
+  ExperimentParams p;
+  p.trials = 1;
+  p.families = {"stairs-tread", "two-gap"};
+  const auto plan = FindExperiment("generalization").plan(p, kNoModels);
+  ASSERT_EQ(plan.size(),
+            (Family("two-gap").values.size() + Family("stairs-tread").values.size()) * 3);
+  EXPECT_EQ(plan.front().labels.at("family"), "two-gap");
+  EXPECT_EQ(plan.back().labels.at("family"), "stairs-tread");
+  p.families = {"stairs-tred"};
+  try {
+    FindExperiment("generalization").plan(p, kNoModels);
+    FAIL() << "an unknown family was planned";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown family 'stairs-tred'; valid: " + FamilyNames());
+  }
+  EXPECT_EQ(FamilyNames().substr(0, 33), "obstacle-height, gap-width, two-g");
+  EXPECT_NE(FindExperiment("generalization").family_names, nullptr);
+  EXPECT_EQ(FindExperiment("behaviours").family_names, nullptr);
+}
+
 ConditionSummary Cell(const char* family, double value, const char* kind, int successes) {
   ConditionSummary c;
   c.labels = {{"family", family}, {"value", FamilyValueText(value)}, {"forward_model", kind}};

@@ -18,6 +18,7 @@
 #include "sarnwalk/common/error.h"
 #include "sarnwalk/experiment/calibration.h"
 #include "sarnwalk/experiment/experiments.h"
+#include "sarnwalk/experiment/generalization.h"
 #include "sarnwalk/experiment/model_cache.h"
 #include "sarnwalk/forward_model/model_file.h"
 #include "sarnwalk/io/config.h"
@@ -303,6 +304,13 @@ void AddExperimentCommand(CLI::App& app, Context& ctx) {
   sub->add_option("--grid", args->params.grid,
                   "experiment sweep: KEY=v1,v2,... (repeatable; a trial key as in --set, or "
                   "course.NAME for a course parameter as in --param); the cross product is swept")
+      ->allow_extra_args(false)
+      ->take_all();
+  sub->add_option("--family", args->params.families,
+                  "experiment generalization: run only these families (repeatable or "
+                  "comma-separated; default: all of " +
+                      experiment::FamilyNames() + ")")
+      ->delimiter(',')
       ->allow_extra_args(false)
       ->take_all();
   sub->callback([args, &ctx] { RunExperimentCmd(*args, ctx); });

@@ -284,7 +284,10 @@ const std::vector<ExperimentEntry>& ExperimentRegistry() {
        {"family", "value", "forward_model"},
        &PlanGeneralization,
        &GeneralizationAnalysis,
-       &GeneralizationText},
+       &GeneralizationText,
+       10,
+       nullptr,
+       &FamilyNames},
       {"sweep",
        "a parameter sweep on one course (--course): the cross product of --grid KEY=v1,v2,...",
        {},
@@ -324,6 +327,10 @@ PlannedExperiment Plan(const ExperimentEntry& experiment, const ExperimentParams
     throw UserError("--course and --grid are options of `experiment sweep`, not of " +
                     std::string(experiment.name));
   }
+  if (experiment.family_names == nullptr && !p.families.empty()) {
+    throw UserError("--family is not an option of " + std::string(experiment.name) +
+                    ": it has no families");
+  }
   const ModelProvider no_models = [](const std::string&) {
     return std::shared_ptr<const forward_model::LegModels>();
   };
@@ -354,6 +361,7 @@ ExperimentResult Summarized(const ExperimentEntry& experiment, const PlannedExpe
     result.params["course"] = p.course;
     result.params["grid"] = p.grid;
   }
+  if (experiment.family_names != nullptr) result.params["families"] = p.families;
   result.records = std::move(records);
   if (complete) {
     std::vector<std::string> group_by(experiment.group_by.begin(), experiment.group_by.end());

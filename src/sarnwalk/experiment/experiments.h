@@ -69,6 +69,9 @@ struct ExperimentParams {
   // sweep): its course and its grid ("key=v1,v2,...", grid.h); the others refuse them.
   std::string course;
   std::vector<std::string> grid;
+  // only for an experiment with ExperimentEntry::family_names (generalization): the families to
+  // run, by name; empty = all of them.
+  std::vector<std::string> families;
 
   template <class V>
   void Visit(V& v) {
@@ -157,6 +160,9 @@ struct ExperimentEntry {
   // define a condition (sweep: the grid's keys). Only such an experiment takes
   // ExperimentParams::course and ::grid.
   std::vector<std::string> (*labels_of)(const ExperimentParams&) = nullptr;
+  // for an experiment made of named families (generalization): their names, "a, b, c". Only such
+  // an experiment takes ExperimentParams::families.
+  std::string (*family_names)() = nullptr;
 };
 
 const std::vector<ExperimentEntry>& ExperimentRegistry();

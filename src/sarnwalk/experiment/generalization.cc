@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "sarnwalk/common/names.h"
 #include "sarnwalk/forward_model/registry.h"
 
 namespace sarnwalk::experiment {
@@ -145,6 +146,8 @@ const std::vector<CourseFamily>& CourseFamilies() {
   return kFamilies;
 }
 
+std::string FamilyNames() { return JoinNames(CourseFamilies()); }
+
 std::string FamilyValueText(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f", value);
@@ -155,8 +158,13 @@ std::vector<SweepTrial> PlanGeneralization(const ExperimentParams& e, const Mode
   std::vector<std::string> kinds;
   for (const auto& kind : forward_model::ForwardModelRegistry()) kinds.emplace_back(kind.name);
   kinds.emplace_back(forward_model::kNoForwardModel);
+  std::vector<bool> chosen(CourseFamilies().size(), e.families.empty());
+  for (const std::string& name : e.families)
+    chosen[IndexOfName(CourseFamilies(), name, "family")] = true;
   std::vector<SweepTrial> out;
-  for (const CourseFamily& f : CourseFamilies()) {
+  for (std::size_t i = 0; i < CourseFamilies().size(); ++i) {
+    if (!chosen[i]) continue;
+    const CourseFamily& f = CourseFamilies()[i];
     for (double v : f.values) {
       const std::string value = FamilyValueText(v);
       std::vector<std::string> condition(f.fixed.begin(), f.fixed.end());

@@ -60,11 +60,15 @@ struct CourseFamily {
 // the families, in the order they are run and reported (one list, looked up by name).
 const std::vector<CourseFamily>& CourseFamilies();
 
+// "obstacle-height, gap-width, ...": the families' names (ExperimentEntry::family_names).
+std::string FamilyNames();
+
 // the swept value as its label and course parameter ("0.14"): two decimals.
 std::string FamilyValueText(double value);
 
 // the plan (ExperimentEntry::plan): family x value x forward model (sarn, adaptive-neuron, none)
-// x seed.
+// x seed; only the families e.families names, if it names any (in the list's order; throws
+// UserError "unknown family ..." listing the names for one that is not in the list).
 std::vector<SweepTrial> PlanGeneralization(const ExperimentParams& e, const ModelProvider& models);
 
 // {"criterion", "largest_dip_allowed", "tuning_seeds_from", "families": [{"family", "course",

@@ -14,7 +14,9 @@ namespace {
 
 TEST(Climb, OnlyTheForwardModelsClimbTheStairs) {
   const testing::Successes n = testing::CompareOverSeeds({.course = "stairs", .duration = 400}, 5);
-  EXPECT_GE(n.sarn, 3);  // measured: 5 of 5 (with the heading hold and the leveling)
+  // measured: 4 of 5 with the stairs course's searching gain (seed 1 walks sideways along the
+  // first tread and off its side); 5 of 5 with the gain of 1 before it
+  EXPECT_GE(n.sarn, 3);
   EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the first riser
   // measured: none; on MuJoCo 4.0.1 before the heading hold and the leveling 1 of 5 (seed 4 turned
   // about 90 degrees on a tread and toppled off its side)
@@ -31,7 +33,8 @@ TEST(Climb, OnlyTheForwardModelsClimbA15cmObstacle) {
 // stairs with 0.30 m treads, shorter than the trunk: with the stairs course's leveling (the rear
 // legs push by the nose-up pitch, climbing.h) SARN gets on top; without it the rear body rests on
 // the first riser's edge until the time-out. Measured in `experiment generalization`, seeds 1-10:
-// 10 of 10 with it, 0 of 10 (all time-outs) without.
+// 10 of 10 with it, 0 of 10 (all time-outs) without it (with the searching gain of 1 of before;
+// the stairs course's gain of 3 keeps 10 of 10 with it).
 TEST(Climb, TheLevelingTakesStairsWithTreadsShorterThanTheTrunk) {
   for (int seed = 1; seed <= 2; ++seed) {
     TrialParams p = TrialDefaultsFor("stairs");

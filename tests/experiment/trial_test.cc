@@ -118,8 +118,13 @@ TEST(Trial, CourseDefaultsAreDefaultsThatAConfigOverrides) {
   EXPECT_EQ(rough.course, "rough");
   EXPECT_EQ(rough.reflex.dead_band.search_ctr_gain, 3.0);
   EXPECT_EQ(rough.reflex.dead_band.search_fti_max, 60.0);
+  // the stairs course takes the rough course's gains but keeps the built-in limits
   const TrialParams stairs = TrialDefaultsFor("stairs");
-  EXPECT_EQ(stairs.reflex.dead_band.search_ctr_gain,
+  EXPECT_EQ(stairs.reflex.dead_band.search_ctr_gain, 3.0);
+  EXPECT_EQ(stairs.reflex.dead_band.search_ctr_max,
+            control::ReflexParams{}.dead_band.search_ctr_max);
+  const TrialParams obstacle = TrialDefaultsFor("obstacle");
+  EXPECT_EQ(obstacle.reflex.dead_band.search_ctr_gain,
             control::ReflexParams{}.dead_band.search_ctr_gain);
   TrialParams mine = TrialDefaultsFor("rough");
   io::Configure(mine, {}, {"reflex.search_ctr_gain=1.5"});

@@ -30,8 +30,8 @@ const std::vector<CourseEntry>& CourseRegistry() {
       // rests on a ridge between plateaus with the legs short of the ground. Measured (`sarnwalk
       // run rough --controller adaptive --duration 300`, seeds 1-20, SARN models): 17 of 20
       // leave the patch with 3 deg/unit and limits 45 / 60 deg, 14 of 20 with the built-in
-      // defaults (1 deg/unit, 30 / 40 deg). On the stairs these gains fail (0 of 4 at 400 s), so
-      // they are the rough course's only.
+      // defaults (1 deg/unit, 30 / 40 deg). On the stairs these limits break the 0.10 m riser
+      // (below), so the stairs course takes the gains only.
       {"rough",
        &MakeRoughCourse,
        {.gait = "tetrapod",
@@ -46,9 +46,17 @@ const std::vector<CourseEntry>& CourseRegistry() {
       {"obstacle",
        &MakeObstacleCourse,
        {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5", "reflex.level_gain=200"}}},
+      // and the rough course's searching gain (3 deg per unit, with the built-in 30 / 40 deg
+      // limits): on treads shorter than the trunk the belly rests on the nosings, and the front
+      // and middle legs found their lower ground only at the end of each stance. Chosen on the
+      // tuning seeds 1000-1004 over the stairs families (49 of 55 against 45; with the rough
+      // course's 45 / 60 deg limits too, the 0.10 m riser fell to 1 of 5; docs/reflexes.md).
       {"stairs",
        &MakeStairsCourse,
-       {.gait = "wave", .backbone = "climb", .sets = {"heading.gain=5", "reflex.level_gain=200"}}},
+       {.gait = "wave",
+        .backbone = "climb",
+        .sets = {"heading.gain=5", "reflex.level_gain=200", "reflex.search_ctr_gain=3",
+                 "reflex.search_fti_gain=3"}}},
       // every kind of terrain in one run: the wave gait with the climb mode, the one fixed choice
       // that crossed it in 20 of 20 (docs/mixed.md measures each gait with each backbone mode).
       // No leveling: the mixed course's gaps are walked in climb mode too, and when the hind legs

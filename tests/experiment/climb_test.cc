@@ -14,7 +14,8 @@ namespace {
 
 TEST(Climb, OnlyTheForwardModelsClimbTheStairs) {
   const testing::Successes n = testing::CompareOverSeeds({.course = "stairs", .duration = 400}, 5);
-  // measured: 4 of 5 with the stairs course's searching gain (seed 1 walks sideways along the
+  // measured in `experiment generalization` (the same trials: stairs-riser at the default 0.08 m,
+  // seeds 1-5): 4 of 5 with the stairs course's searching gain (seed 1 walks sideways along the
   // first tread and off its side); 5 of 5 with the gain of 1 before it
   EXPECT_GE(n.sarn, 3);
   EXPECT_EQ(n.none, 0);  // measured: 0 of 5, stuck at the first riser

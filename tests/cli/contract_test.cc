@@ -1,6 +1,7 @@
-// The command line's contract for bad input, as a table: each case exits 2, says what was wrong,
-// prints nothing on standard output, and writes nothing, neither in the working folder nor in the
-// model cache (both fresh and empty for each case, and compared after).
+// The command line's contract for bad input, as a table: each case exits 2, says what was wrong
+// (and starts nothing before it), prints nothing on standard output, and writes nothing, neither
+// in the working folder nor in the model cache (both fresh and empty for each case, and compared
+// after).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -79,6 +80,8 @@ TEST(CliContract, BadInputExitsTwoSaysWhatAndWritesNothing) {
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.fragment), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(r.out, "") << c.args;
+    // the check comes first: no progress line ("running experiment ...") before the error
+    EXPECT_EQ(r.err.find("running "), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_TRUE(std::filesystem::is_empty(work)) << c.args << ": wrote in the working folder";
     EXPECT_TRUE(std::filesystem::is_empty(cache)) << c.args << ": wrote in the model cache";
   }

@@ -217,7 +217,7 @@ std::optional<experiment::Shard> ShardOf(const ExperimentArgs& args) {
 void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   const auto& entry = experiment::FindExperiment(args.name);
   if (args.trials->count() == 0) args.params.trials = entry.default_trials;
-  Validate(args.params);
+  experiment::CheckExperimentPlan(entry, args.params);  // before anything is printed or written
   const std::optional<experiment::Shard> shard = ShardOf(args);
   const std::filesystem::path dir =
       args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)

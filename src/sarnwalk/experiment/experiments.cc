@@ -306,21 +306,7 @@ const ExperimentEntry& FindExperiment(std::string_view name) {
   return FindByName(ExperimentRegistry(), name, "experiment");
 }
 
-namespace {
-
-// the experiment's parameters, checked, and its plan: bad input fails before any model is loaded
-// or trained and before any trial runs.
-// an experiment's checked parameters, its trials and, with --calibrate, the calibration.
-struct PlannedExperiment {
-  ExperimentParams params;
-  std::vector<SweepTrial> trials;
-  nlohmann::json calibration;  // CalibratePlan's arms; null without --calibrate
-};
-
-// the plan, checked, then calibrated (calibration.h: deterministic, so every shard and the
-// aggregation make the same trials).
-PlannedExperiment Plan(const ExperimentEntry& experiment, const ExperimentParams& params,
-                       const ModelProvider& models, const std::string& robot_xml) {
+void CheckExperimentPlan(const ExperimentEntry& experiment, const ExperimentParams& params) {
   ExperimentParams p = params;
   Validate(p);
   if (experiment.labels_of == nullptr && (!p.course.empty() || !p.grid.empty())) {
@@ -335,6 +321,24 @@ PlannedExperiment Plan(const ExperimentEntry& experiment, const ExperimentParams
     return std::shared_ptr<const forward_model::LegModels>();
   };
   for (const SweepTrial& t : experiment.plan(p, no_models)) ValidateTrial(t.params);
+}
+
+namespace {
+
+// an experiment's checked parameters, its trials and, with --calibrate, the calibration.
+struct PlannedExperiment {
+  ExperimentParams params;
+  std::vector<SweepTrial> trials;
+  nlohmann::json calibration;  // CalibratePlan's arms; null without --calibrate
+};
+
+// the plan, checked (CheckExperimentPlan: bad input fails before any model is loaded or trained
+// and before any trial runs), then calibrated (calibration.h: deterministic, so every shard and
+// the aggregation make the same trials).
+PlannedExperiment Plan(const ExperimentEntry& experiment, const ExperimentParams& params,
+                       const ModelProvider& models, const std::string& robot_xml) {
+  CheckExperimentPlan(experiment, params);
+  ExperimentParams p = params;
   std::vector<SweepTrial> plan = experiment.plan(p, models);
   nlohmann::json calibration;
   if (p.calibrate > 0) calibration = CalibratePlan(plan, p.calibrate, p.sets, robot_xml, p.jobs);

@@ -170,6 +170,11 @@ std::string ExperimentNames();
 // throws UserError listing the valid names.
 const ExperimentEntry& FindExperiment(std::string_view name);
 
+// throws UserError if `params` make no valid plan of `experiment`: a parameter out of its range,
+// an option the experiment does not take, a trial parameter that does not check. Loads no model
+// and runs nothing (RunExperiment and AggregateExperiment check the same first).
+void CheckExperimentPlan(const ExperimentEntry& experiment, const ExperimentParams& params);
+
 // where an experiment's sweep keeps its records and whom it tells how far it is.
 struct SweepOutput {
   std::filesystem::path records;  // the records folder; "" = no records (and no reuse)

@@ -68,9 +68,10 @@ TEST(RunCli, OutWritesSeriesAndSummary) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = testing::Slurp(dir / "series.csv");
   EXPECT_EQ(csv.rfind("time_s,x,y,z,roll,pitch,yaw,angle_TR0", 0), 0u);
-  // the commands and the terrain truth, then the controller's signals (the open-loop one: the
-  // network's)
-  EXPECT_NE(csv.find("cmd_BJ,terrain_truth,cpg_o1,"), std::string::npos);
+  // the commands, the terrain truth and the trunk contacts, then the controller's signals (the
+  // open-loop one: the network's)
+  EXPECT_NE(csv.find("cmd_BJ,terrain_truth,trunk_contact_rear,trunk_contact_front,cpg_o1,"),
+            std::string::npos);
   EXPECT_EQ(testing::Slurp(dir / "columns.csv").rfind("name,unit,meaning,symbol\ntime_s,s,", 0),
             0u);
   const auto summary = nlohmann::json::parse(testing::Slurp(dir / "summary.json"));

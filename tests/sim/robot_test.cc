@@ -272,6 +272,38 @@ TEST(RobotModel, FootPenetrationsAreThoseOfTheFootContacts) {
   }
 }
 
+// the trunk-contact diagnostic against MuJoCo's contact list, by geom name (rear, front).
+TEST(RobotModel, TrunkContactIsTheBoxesTouchingTheGround) {
+  Simulation sim(RobotXml(), FlatWorld());
+  const auto by_name = [&sim](const std::string& geom) {
+    const mjModel* m = sim.model();
+    const mjData* d = sim.data();
+    for (int i = 0; i < d->ncon; ++i) {
+      for (int g : {d->contact[i].geom1, d->contact[i].geom2}) {
+        const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+        if (name != nullptr && geom == name) return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_FALSE(sim.trunk_contact()[0]);  // standing, after the settling
+  EXPECT_FALSE(sim.trunk_contact()[1]);
+  MotorCommand c = StandingCommand();
+  for (int t = 0; t < kTicksPerSecond; ++t) sim.Step(c);
+  EXPECT_FALSE(sim.trunk_contact()[0]);
+  EXPECT_FALSE(sim.trunk_contact()[1]);
+  EXPECT_FALSE(by_name("rear"));
+  for (int leg = 0; leg < kNumLegs; ++leg) c[CtrMotor(static_cast<Leg>(leg))] = 1.0;  // all up
+  for (int t = 0; t < 2 * kTicksPerSecond; ++t) sim.Step(c);
+  EXPECT_TRUE(by_name("rear"));  // the trunk lies on the floor
+  EXPECT_TRUE(sim.trunk_contact()[0]);
+  // the tick's contacts include its last physics step's
+  if (by_name("front")) {
+    EXPECT_TRUE(sim.trunk_contact()[1]);
+  }
+  ExpectNoWarnings(sim);
+}
+
 TEST(RobotModel, FrontRangeSensorsSeeABoxAhead) {
   Simulation open(RobotXml(), FlatWorld());
   EXPECT_EQ(open.sensors().front_range[0], 0.0);

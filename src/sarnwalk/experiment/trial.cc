@@ -36,6 +36,7 @@ struct TickSample {
   const SensorFrame* frame;
   const MotorCommand* command;
   int terrain_truth;  // sim::TerrainTruth under and ahead of the front body
+  const std::array<bool, 2>* trunk_contact;  // sim::Simulation::trunk_contact
 };
 
 // m: the terrain truth covers the stretch from the front body's centre this far ahead, the reach
@@ -43,6 +44,7 @@ struct TickSample {
 constexpr double kTruthAhead = 0.25;
 
 constexpr std::array<std::string_view, 2> kRangeNames = {"FR", "FL"};
+constexpr std::array<std::string_view, 2> kTrunkNames = {"rear", "front"};
 
 // the sensors, the body pose and the motor commands (the first columns of series.csv).
 constexpr control::Signal<TickSample> kTickSignals[] = {
@@ -103,6 +105,11 @@ constexpr control::Signal<TickSample> kTickSignals[] = {
          "listed stretches (the mixed course): 0 flat, 1 rough, 2 stairs, 3 obstacle, 4 gap, "
          "the later of two; -1 = none listed",
      .read = [](const TickSample& s, int) { return static_cast<double>(s.terrain_truth); }},
+    {.name = "trunk_contact",
+     .meaning = "1 if the rear / front box of the trunk touched the ground in this tick (any "
+                "physics step), else 0: a belly on an edge; the simulation's, not a robot sensor",
+     .read = [](const TickSample& s, int k) { return (*s.trunk_contact)[k] ? 1.0 : 0.0; },
+     .index_names = kTrunkNames},
 };
 
 // one CSV field, quoted if it has a comma, quote or line break.
@@ -174,7 +181,8 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
 void TrialRun::Record(const MotorCommand& command) {
   row_.clear();
   const int truth = sim::TerrainTruth(world_, FrontX(), kTruthAhead);  // -1 without sections
-  control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command, truth}, row_);
+  control::AppendSignals<TickSample>(kTickSignals,
+                                     {&frame_, &command, truth, &sim_.trunk_contact()}, row_);
   controller_->AppendSignals(row_);
   if (p_.record_series) r_.series.rows.push_back(row_);
   if (hooks_.on_row) hooks_.on_row(columns_, row_);

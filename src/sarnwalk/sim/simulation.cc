@@ -78,6 +78,7 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
     ir_adr_[leg] = SensorAdr(m, name + "_ir");
   }
   us_adr_ = {SensorAdr(m, "FR_us"), SensorAdr(m, "FL_us")};
+  trunk_geom_ = {RequireId(m, mjOBJ_GEOM, "rear"), RequireId(m, mjOBJ_GEOM, "front")};
   is_foot_body_.assign(static_cast<size_t>(m->nbody), 0);
   for (int b : foot_body_) is_foot_body_[b] = 1;
 
@@ -190,6 +191,8 @@ const SensorFrame& Simulation::Reset() {
   // the first frame: sensors of the settled state
   mj_forward(model_.get(), data_.get());
   frame_ = SensorFrame{};
+  trunk_contact_ = {};
+  AddTrunkContacts(trunk_contact_);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     frame_.foot_contact[leg] = std::min(
         1.0, data_->sensordata[touch_adr_[leg]] / (params_.contact_full_load * weight_));
@@ -235,10 +238,23 @@ bool Simulation::CheckState() {
   return true;
 }
 
-void Simulation::Substep(const MotorCommand& command, SensorFrame& frame) {
+void Simulation::AddTrunkContacts(std::array<bool, 2>& trunk) const {
+  // robot geoms collide only with the world (models/amos2.xml): a trunk box's contact is with it
+  const mjData* d = data_.get();
+  for (int c = 0; c < d->ncon; ++c) {
+    for (int k = 0; k < 2; ++k) {
+      trunk[k] = trunk[k] || d->contact[c].geom1 == trunk_geom_[k] ||
+                 d->contact[c].geom2 == trunk_geom_[k];
+    }
+  }
+}
+
+void Simulation::Substep(const MotorCommand& command, SensorFrame& frame,
+                         std::array<bool, 2>& trunk) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_step1(m, d);  // kinematics, contacts, sensors of the current state
+  AddTrunkContacts(trunk);
   const double full_load = params_.contact_full_load * weight_;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double contact = std::min(1.0, d->sensordata[touch_adr_[leg]] / full_load);
@@ -283,9 +299,10 @@ const SensorFrame& Simulation::Step(const MotorCommand& command) {
     command_[i] = std::clamp(command[i], -1.0, 1.0);
   }
   SensorFrame frame{};
+  std::array<bool, 2> trunk{};
   try {
     for (int s = 0; s < params_.substeps; ++s) {
-      Substep(command_, frame);
+      Substep(command_, frame, trunk);
       if (!CheckState()) return frame_;
     }
   } catch (const MujocoError& e) {
@@ -294,6 +311,7 @@ const SensorFrame& Simulation::Step(const MotorCommand& command) {
   }
   FillEndOfTick(frame);
   frame_ = frame;
+  trunk_contact_ = trunk;
   return frame_;
 }
 

@@ -21,6 +21,8 @@
 //   body_rpy       roll (+ = left side up), pitch (+ = nose up), yaw (+ = turning left) of the rear
 //                  body, from its quaternion (Z-Y-X Euler angles), at the end of the tick.
 //   body_position  rear-body centre (m, world) at the end of the tick.
+// Not a sensor of the robot, a diagnostic for the series (trunk_contact): whether the rear and the
+// front box of the trunk touched the world in any of the tick's substeps (a belly on an edge).
 // Instability: NaN/inf in qpos/qvel/qacc, |qvel| > max_velocity, a MuJoCo warning (bad qacc, buffer
 // overflow, ...) or a MuJoCo error -> status kUnstable with a reason; Step() is then a no-op that
 // returns the last frame. Runs are deterministic: the same inputs give bit-identical frames.
@@ -110,6 +112,9 @@ class Simulation {
   int warning_count() const { return sink_.warnings; }
   double time() const;
   const SensorFrame& sensors() const { return frame_; }
+  // the last tick's trunk contacts, {rear box, front box} (a diagnostic, above; after Reset those
+  // of the settled state).
+  const std::array<bool, 2>& trunk_contact() const { return trunk_contact_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   // sharing the MuJoCo objects with another owner (MuJoCo's Python package, whose MjModel takes
@@ -140,7 +145,9 @@ class Simulation {
   void FootPenetrations(std::vector<double>& out) const;
 
  private:
-  void Substep(const MotorCommand& command, SensorFrame& frame);
+  void Substep(const MotorCommand& command, SensorFrame& frame, std::array<bool, 2>& trunk);
+  // sets trunk[k] if the rear (k = 0) or front (k = 1) box is in one of the current contacts.
+  void AddTrunkContacts(std::array<bool, 2>& trunk) const;
   bool CheckState();                 // false (and status set) if the state blew up
   void MarkUnstable(std::string reason);
   void FillEndOfTick(SensorFrame& frame) const;
@@ -152,6 +159,7 @@ class Simulation {
   UniqueMjModel model_;
   UniqueMjData data_;
   SensorFrame frame_;
+  std::array<bool, 2> trunk_contact_{};
   MotorCommand command_{};
   SimStatus status_ = SimStatus::kOk;
   std::string status_reason_;
@@ -165,6 +173,7 @@ class Simulation {
   std::array<int, kNumMotors> joint_{}, qpos_{}, dof_{}, actuator_{};
   std::array<int, kNumLegs> foot_body_{}, foot_geom_{}, touch_adr_{}, ir_adr_{};
   std::array<int, 2> us_adr_{};
+  std::array<int, 2> trunk_geom_{};  // the rear and the front box
   std::vector<char> is_foot_body_;  // per body of the model: 1 for the six feet
 };
 

@@ -217,7 +217,7 @@ std::optional<experiment::Shard> ShardOf(const ExperimentArgs& args) {
 void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   const auto& entry = experiment::FindExperiment(args.name);
   if (args.trials->count() == 0) args.params.trials = entry.default_trials;
-  experiment::CheckExperimentPlan(entry, args.params);  // before anything is printed or written
+  Validate(args.params);
   const std::optional<experiment::Shard> shard = ShardOf(args);
   const std::filesystem::path dir =
       args.out.empty() ? std::filesystem::path("runs") / ("experiment-" + args.name)
@@ -228,10 +228,12 @@ void RunExperimentCmd(ExperimentArgs& args, Context& ctx) {
   const auto models = Models(args, robot_xml, !shard);
   const std::string what = "experiment " + args.name +
                            (shard ? " shard " + experiment::ShardText(*shard) : std::string());
-  std::cerr << "running " << what << " on " << experiment::EffectiveJobs(args.params.jobs)
-            << " threads; records in " << (dir / "records").string() << "\n";
+  const auto started = [&] {  // once the plan is checked: no such line before a bad input's error
+    std::cerr << "running " << what << " on " << experiment::EffectiveJobs(args.params.jobs)
+              << " threads; records in " << (dir / "records").string() << "\n";
+  };
   const auto result = experiment::RunExperiment(entry, args.params, models, robot_xml,
-                                                {dir / "records", Progress(what), shard});
+                                                {dir / "records", Progress(what), shard, started});
   if (!shard) return WriteTables(result, dir, args, ctx);
   int reused = 0;
   for (const auto& rec : result.records) reused += rec.reused ? 1 : 0;

@@ -306,7 +306,12 @@ const ExperimentEntry& FindExperiment(std::string_view name) {
   return FindByName(ExperimentRegistry(), name, "experiment");
 }
 
-void CheckExperimentPlan(const ExperimentEntry& experiment, const ExperimentParams& params) {
+namespace {
+
+// throws UserError if `params` make no valid plan of `experiment`: a parameter out of its range,
+// an option the experiment does not take, a trial parameter that does not check. Loads no model
+// and runs nothing.
+void CheckPlan(const ExperimentEntry& experiment, const ExperimentParams& params) {
   ExperimentParams p = params;
   Validate(p);
   if (experiment.labels_of == nullptr && (!p.course.empty() || !p.grid.empty())) {
@@ -323,8 +328,6 @@ void CheckExperimentPlan(const ExperimentEntry& experiment, const ExperimentPara
   for (const SweepTrial& t : experiment.plan(p, no_models)) ValidateTrial(t.params);
 }
 
-namespace {
-
 // an experiment's checked parameters, its trials and, with --calibrate, the calibration.
 struct PlannedExperiment {
   ExperimentParams params;
@@ -332,12 +335,12 @@ struct PlannedExperiment {
   nlohmann::json calibration;  // CalibratePlan's arms; null without --calibrate
 };
 
-// the plan, checked (CheckExperimentPlan: bad input fails before any model is loaded or trained
-// and before any trial runs), then calibrated (calibration.h: deterministic, so every shard and
-// the aggregation make the same trials).
+// the plan, checked (CheckPlan: bad input fails before any model is loaded or trained and before
+// any trial runs), then calibrated (calibration.h: deterministic, so every shard and the
+// aggregation make the same trials).
 PlannedExperiment Plan(const ExperimentEntry& experiment, const ExperimentParams& params,
                        const ModelProvider& models, const std::string& robot_xml) {
-  CheckExperimentPlan(experiment, params);
+  CheckPlan(experiment, params);
   ExperimentParams p = params;
   std::vector<SweepTrial> plan = experiment.plan(p, models);
   nlohmann::json calibration;
@@ -381,6 +384,7 @@ ExperimentResult RunExperiment(const ExperimentEntry& experiment, const Experime
                                const ModelProvider& models, const std::string& robot_xml,
                                const SweepOutput& output) {
   const PlannedExperiment planned = Plan(experiment, params, models, robot_xml);
+  if (output.started) output.started();
   auto records = RunSweep(planned.trials, robot_xml, planned.params.jobs,
                           {output.records, output.shard}, output.progress);
   return Summarized(experiment, planned, std::move(records), !output.shard);

@@ -170,11 +170,6 @@ std::string ExperimentNames();
 // throws UserError listing the valid names.
 const ExperimentEntry& FindExperiment(std::string_view name);
 
-// throws UserError if `params` make no valid plan of `experiment`: a parameter out of its range,
-// an option the experiment does not take, a trial parameter that does not check. Loads no model
-// and runs nothing (RunExperiment and AggregateExperiment check the same first).
-void CheckExperimentPlan(const ExperimentEntry& experiment, const ExperimentParams& params);
-
 // where an experiment's sweep keeps its records and whom it tells how far it is.
 struct SweepOutput {
   std::filesystem::path records;  // the records folder; "" = no records (and no reuse)
@@ -183,6 +178,9 @@ struct SweepOutput {
   // run only this shard's trials (shard.h): the result then has their records and no conditions
   // (the tables need every shard: AggregateExperiment)
   std::optional<Shard> shard;
+  // called once the plan is checked (bad input fails before it) and calibrated, before the first
+  // trial; may be empty
+  std::function<void()> started;
 };
 
 // plans, calibrates (params.calibrate > 0: CalibratePlan before any trial runs), runs and

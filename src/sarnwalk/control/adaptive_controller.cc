@@ -137,6 +137,14 @@ constexpr Signal<C> kAdaptiveSignals[] = {
      .meaning = "climbing: low-passed front-foot loss (drives the front down)",
      .symbol = "n4",
      .read = [](const C& c, int) { return c.reflex_state().climb.n4; }},
+    {.name = "escape_face",
+     .meaning = "face escape: low-passed range signal (0 while the escape is off)",
+     .symbol = "n",
+     .read = [](const C& c, int) { return c.escape_state().face; }},
+    {.name = "escape_turn",
+     .meaning = "face escape: the side it turns to, +1 left, -1 right, 0 not escaping",
+     .symbol = "",
+     .read = [](const C& c, int) { return static_cast<double>(c.escape_state().turn); }},
 };
 
 }  // namespace
@@ -156,7 +164,9 @@ AdaptiveController::AdaptiveController(const ControllerConfig& config)
   Validate(params_.gap);
   Validate(params_.climb);
   Validate(params_.heading);
+  Validate(params_.escape);
   hold_heading_ = params_.heading.gain > 0.0 && params_.direction == "forward";
+  escape_ = params_.escape.gain > 0.0 && params_.direction == "forward";
   const LegModels* models = config.forward_models;
   if (models != nullptr && (*models)[0]) {
     const int slot = GaitSlot(config.gait);
@@ -184,6 +194,7 @@ void AdaptiveController::Reset() {
   rf_.fill(0.0);
   ctr_.fill(-1.0);
   heading_ = HeadingState{};
+  escape_state_ = EscapeState{};
   // settle phase 2 (SettleParams): network and models settle, no command is sent
   for (int t = 0; t < params_.settle.network_ticks; ++t) {
     network_.Step(neural::LegAdaptation{});
@@ -212,9 +223,14 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     applied.ctr_offset_deg[i] += params_.reflex.stance_ctr;
     applied.fti_offset_deg[i] += params_.reflex.stance_fti;
   }
-  if (hold_heading_) {
-    const auto [i3, i4] = StepHeading(params_.heading, sensors.body_rpy[2], heading_);
-    network_.SetVrnInputs(i3, i4);
+  if (hold_heading_ || escape_) {
+    std::array<double, 2> vrn = {-1.0, -1.0};  // I3, I4: walking forward
+    if (hold_heading_) vrn = StepHeading(params_.heading, sensors.body_rpy[2], heading_);
+    if (escape_) {
+      const auto rise = StepEscape(params_.escape, sensors.front_range, escape_state_);
+      for (int k = 0; k < 2; ++k) vrn[k] = std::min(vrn[k] + rise[k], 1.0);
+    }
+    network_.SetVrnInputs(vrn[0], vrn[1]);
   }
   const MotorCommand& command = network_.Step(applied);
   for (int i = 0; i < kNumLegs; ++i) {

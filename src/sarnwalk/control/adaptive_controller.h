@@ -24,7 +24,8 @@
 //   2. the network steps with the reflexes' LegAdaptation -> commands and new efference copies;
 //   3. each forward model predicts RF(t) from its new efference copy.
 // With heading.gain > 0 and walking forward, the heading hold (heading.h) sets the VRN inputs from
-// the trunk's yaw before step 2, in both conditions.
+// the trunk's yaw before step 2, in both conditions; with escape.gain > 0 the face escape
+// (escape.h) raises one side's input from the front range sensors, on top of it.
 #include <array>
 #include <memory>
 
@@ -71,6 +72,7 @@ class AdaptiveController final : public Controller {
   BackboneMode backbone_mode() const { return reflexes_.setup().mode; }
 
   const ReflexState& reflex_state() const { return reflexes_.state(); }
+  const EscapeState& escape_state() const { return escape_state_; }
   const neural::LegAdaptation& adaptation() const { return adaptation_; }
   const std::array<double, kNumLegs>& prediction() const { return rf_; }
   // what the reflexes stepped on in the last tick (zeros after a reset and in the first tick).
@@ -96,6 +98,8 @@ class AdaptiveController final : public Controller {
   double reflex_gain_ = 1.0;  // Modulate
   HeadingState heading_;
   bool hold_heading_ = false;  // heading.gain > 0 and the direction forward
+  EscapeState escape_state_;
+  bool escape_ = false;  // escape.gain > 0 and the direction forward
 };
 
 }  // namespace sarnwalk::control

@@ -16,6 +16,7 @@
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/behaviour.h"
+#include "sarnwalk/control/escape.h"
 #include "sarnwalk/control/heading.h"
 #include "sarnwalk/control/reflexes.h"
 #include "sarnwalk/control/signals.h"
@@ -74,6 +75,7 @@ struct ControllerConfig {
   GapParams gap;
   ClimbParams climb;
   HeadingParams heading;
+  EscapeParams escape;
   // for the autonomous controller (not in the field list: set by the trial)
   TerrainParams terrain;
   AutonomousParams autonomous;

@@ -292,6 +292,7 @@ ResolvedTrial ResolveTrial(const TrialParams& params) {
   c.gap = params.gap;
   c.climb = params.climb;
   c.heading = params.heading;
+  c.escape = params.escape;
   c.terrain = params.terrain;
   c.autonomous = params.autonomous;
   CheckController(params.controller, c.gait);

@@ -66,6 +66,7 @@ struct TrialParams {
   control::GapParams gap;
   control::ClimbParams climb;
   control::HeadingParams heading;
+  control::EscapeParams escape;
   // the autonomous controller (control/autonomous_controller.h)
   control::TerrainParams terrain;
   control::AutonomousParams autonomous;
@@ -127,6 +128,7 @@ struct TrialParams {
     v.Section("gap", gap);
     v.Section("climb", climb);
     v.Section("heading", heading);
+    v.Section("escape", escape);
     v.Section("terrain", terrain);
     v.Section("autonomous", autonomous);
   }

@@ -2,8 +2,10 @@
 // cannot climb stands there without it, and turns away from it with it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "sarnwalk/common/names.h"
 #include "sarnwalk/experiment/trial.h"
 #include "support/robot.h"
 
@@ -32,14 +34,6 @@ TrialParams WallTrial(double escape_gain) {
   return p;
 }
 
-double Column(const TrialResult& r, const char* name, size_t row) {
-  for (size_t c = 0; c < r.series.columns.size(); ++c) {
-    if (r.series.columns[c] == name) return r.series.rows[row][c];
-  }
-  ADD_FAILURE() << "no column " << name;
-  return 0.0;
-}
-
 TEST(EscapeBehaviour, TurnsAwayFromAWallItCannotClimb) {
   const TrialResult without = RunTrial(WallTrial(0.0), RobotXml());
   const TrialResult with = RunTrial(WallTrial(20.0), RobotXml());
@@ -48,14 +42,16 @@ TEST(EscapeBehaviour, TurnsAwayFromAWallItCannotClimb) {
   EXPECT_FALSE(without.success);
   // without the escape the robot stands at the wall, its front sensors reading it near
   EXPECT_LT(std::abs(without.heading_change_rad), 0.3);
-  const size_t last = without.series.rows.size() - 1;
-  EXPECT_GT(std::max(Column(without, "range_FR", last), Column(without, "range_FL", last)), 0.8);
+  const auto& columns = without.series.columns;  // the same columns in both trials
+  const int range_r = IndexOfName(columns, "range_FR", "series column");
+  const int range_l = IndexOfName(columns, "range_FL", "series column");
+  const int turn = IndexOfName(columns, "escape_turn", "series column");
+  const auto& last = without.series.rows.back();
+  EXPECT_GT(std::max(last[range_r], last[range_l]), 0.8);
   // with it the robot turns away
   EXPECT_GT(std::abs(with.heading_change_rad), 0.6);
   bool escaped = false;
-  for (size_t t = 0; t < with.series.rows.size(); ++t) {
-    escaped = escaped || Column(with, "escape_turn", t) != 0.0;
-  }
+  for (const auto& row : with.series.rows) escaped = escaped || row[turn] != 0.0;
   EXPECT_TRUE(escaped);
 }
 

@@ -224,8 +224,9 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
     applied.fti_offset_deg[i] += params_.reflex.stance_fti;
   }
   if (hold_heading_ || escape_) {
-    std::array<double, 2> vrn = {-1.0, -1.0};  // I3, I4: walking forward
-    if (hold_heading_) vrn = StepHeading(params_.heading, sensors.body_rpy[2], heading_);
+    std::array<double, 2> vrn = hold_heading_
+                                    ? StepHeading(params_.heading, sensors.body_rpy[2], heading_)
+                                    : neural::VrnInputs(neural::Direction::kForward);  // I3, I4
     if (escape_) {
       const auto rise = StepEscape(params_.escape, sensors.front_range, escape_state_);
       for (int k = 0; k < 2; ++k) vrn[k] = std::min(vrn[k] + rise[k], 1.0);

@@ -1,11 +1,28 @@
-// Realtime factor of the simulation core: 60 s of simulated walking (a sine tripod generated here)
-// on a flat plane, reported as simulated seconds per wall second ("rtf").
+// Realtime factor of the simulation core: simulated walking (a sine tripod generated here),
+// reported as simulated seconds per wall second ("rtf").
+//   BM_Walk60s       60 s on a flat plane, at 8, 4 and 16 substeps.
+//   BM_Options/C     15 s on course C (rough, obstacle, stairs; seed 1, the course's defaults),
+//                    three arms timed side by side in one run, alternating, the fastest of
+//                    `kRepeats` kept:
+//                      islands   MuJoCo's constraint islands on (models/amos2.xml without its
+//                                <flag island="disable"/>), every sensor cast;
+//                      model     the model as it is (islands off), every sensor cast;
+//                      bare      the model as it is without the leg IR rays, as in an
+//                                experiment's trials (sim::SensorOptions).
+//                    Counters: rtf_* per arm, and model / islands and bare / islands as ratios
+//                    of the rtf. The run is an error unless the three end in the same state, bit
+//                    for bit (qpos, qvel): neither option may change the physics.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "sarnwalk/io/files.h"
+#include "sarnwalk/sim/course.h"
 #include "sarnwalk/sim/joints.h"
 #include "sarnwalk/sim/simulation.h"
 
@@ -54,6 +71,70 @@ void BM_Walk60s(benchmark::State& state) {
 }
 // rtf uses CPU time (the machine may be shared); wall time is printed too.
 BENCHMARK(BM_Walk60s)->Arg(8)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond);
+
+constexpr char kIslandOff[] = "<flag island=\"disable\"/>";
+
+// the robot model text with MuJoCo's constraint islands on (its island flag removed).
+std::string WithIslands(std::string robot) {
+  const auto at = robot.find(kIslandOff);
+  if (at != std::string::npos) robot.erase(at, std::strlen(kIslandOff));
+  return robot;
+}
+
+constexpr double kWalk = 15.0;  // s simulated per arm and repeat
+
+struct ArmRun {
+  double seconds = 0.0;       // wall time of the stepping loop
+  std::vector<double> state;  // qpos and qvel at the end
+};
+
+ArmRun Walk(const std::string& robot, const CourseWorld& world, const SensorOptions& sensors) {
+  using Clock = std::chrono::steady_clock;
+  Simulation sim(robot, world, SimParams{}, sensors);
+  const int ticks = static_cast<int>(std::lround(kWalk / sim.params().control_period));
+  const auto start = Clock::now();
+  for (int t = 0; t < ticks; ++t) sim.Step(Tripod(sim.time()));
+  ArmRun run;
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const mjModel* m = sim.model();
+  const mjData* d = sim.data();
+  run.state.assign(d->qpos, d->qpos + m->nq);
+  run.state.insert(run.state.end(), d->qvel, d->qvel + m->nv);
+  if (sim.status() != SimStatus::kOk) run.state.clear();
+  return run;
+}
+
+void BM_Options(benchmark::State& state, const char* course) {
+  constexpr int kRepeats = 7;
+  const std::string robot = io::ReadFile(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
+  if (robot.find(kIslandOff) == std::string::npos) {
+    state.SkipWithError("models/amos2.xml has no island flag to compare against");
+    return;
+  }
+  const std::string islands = WithIslands(robot);
+  const CourseWorld world = MakeCourse(course)->Build(1);
+  double best[3] = {1e300, 1e300, 1e300};
+  for (auto _ : state) {
+    for (int r = 0; r < kRepeats; ++r) {
+      const ArmRun runs[3] = {Walk(islands, world, {}), Walk(robot, world, {}),
+                              Walk(robot, world, {.leg_ir = false})};
+      if (runs[0].state.empty() || runs[1].state != runs[0].state ||
+          runs[2].state != runs[0].state) {
+        state.SkipWithError("the arms do not end in the same state, bit for bit");
+        return;
+      }
+      for (int a = 0; a < 3; ++a) best[a] = std::min(best[a], runs[a].seconds);
+    }
+  }
+  state.counters["rtf_islands"] = kWalk / best[0];
+  state.counters["rtf_model"] = kWalk / best[1];
+  state.counters["rtf_bare"] = kWalk / best[2];
+  state.counters["model/islands"] = best[0] / best[1];
+  state.counters["bare/islands"] = best[0] / best[2];
+}
+BENCHMARK_CAPTURE(BM_Options, rough, "rough")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Options, obstacle, "obstacle")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Options, stairs, "stairs")->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace sarnwalk::sim

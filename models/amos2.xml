@@ -68,8 +68,13 @@
        this model has 25). The same trajectories (60 s of tetrapod on flat ground: distance equal
        to 1e-15) at 1.2-1.5x the steps per second (bench/realtime_bench). A Newton tolerance of 1e-5
        instead of 1e-8 was measured too and not taken: flat 60 s 0.1 % shorter, other courses
-       different runs, for +0-20 % speed. -->
-  <option timestep="0.00465" integrator="Euler" gravity="0 0 -9.81" cone="elliptic" jacobian="sparse"/>
+       different runs, for +0-20 % speed.
+       island="disable": MuJoCo's constraint islands pay off for several bodies that touch apart;
+       the one robot and the static world make one island, and finding it costs 2-3 % of a step
+       (bench/sim_bench). Its trajectories are the same, bit for bit. -->
+  <option timestep="0.00465" integrator="Euler" gravity="0 0 -9.81" cone="elliptic" jacobian="sparse">
+    <flag island="disable"/>
+  </option>
   <!-- memory for rough terrain: njmax (a legacy attribute in MuJoCo 4) reserves the arena memory
        that 1200 constraints would need; a full arena or contact buffer is a warning -> kUnstable -->
   <size nconmax="300" njmax="1200"/>

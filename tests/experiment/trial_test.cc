@@ -234,6 +234,26 @@ TEST(Trial, SameSeedGivesBitIdenticalResult) {
   EXPECT_EQ(a.series.columns.size(), a.series.rows.front().size());
 }
 
+// RunTrial casts the leg IR rays only for a trial someone watches (a series, a hook; trial.h): a
+// bare run, as in an experiment, ends as a recorded one, bit for bit, where the rays see a face.
+TEST(Trial, ABareRunEndsAsARecordedOne) {
+  const TrialResult bare = RunOnce("obstacle", "tetrapod", 30.0);
+  const TrialResult recorded = RunOnce("obstacle", "tetrapod", 30.0, {}, true);
+  EXPECT_EQ(bare.ticks, recorded.ticks);
+  EXPECT_EQ(bare.distance_m, recorded.distance_m);
+  EXPECT_EQ(bare.lateral_drift_m, recorded.lateral_drift_m);
+  EXPECT_EQ(bare.heading_change_rad, recorded.heading_change_rad);
+  EXPECT_EQ(bare.max_foot_sink_m, recorded.max_foot_sink_m);
+  EXPECT_EQ(bare.max_abs_pitch_rad, recorded.max_abs_pitch_rad);
+  double seen = 0.0;  // the recorded run cast the rays, and they saw the obstacle
+  const auto& cols = recorded.series.columns;
+  for (size_t c = 0; c < cols.size(); ++c) {
+    if (cols[c].rfind("ir_", 0) != 0) continue;
+    for (const auto& row : recorded.series.rows) seen = std::max(seen, row[c]);
+  }
+  EXPECT_GT(seen, 0.2);
+}
+
 // the seeded start pose (trial.h): moved back by [0, start_shift], turned by +-start_yaw_spread;
 // the first row of the series is the pose after the standing settle (simulation.h), a few mm off.
 TEST(Trial, SeedsDrawTheStartPoseWithinTheStatedSpreads) {

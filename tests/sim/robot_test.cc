@@ -324,6 +324,47 @@ TEST(RobotModel, FrontRangeSensorsSeeABoxAhead) {
   ExpectNoWarnings(walled);
 }
 
+// the leg IR rangefinders left out (SensorOptions): they read 0, and every other value, the
+// state included, is the same bit for bit as with them, also where they see something.
+TEST(RobotModel, LegIrRaysLeftOutChangeNothingElse) {
+  // a wall 0.03 m ahead of the right front leg's IR sensor (range 0.05 m): it reads ~0.4
+  Simulation probe(RobotXml(), FlatWorld());
+  const int site = mj_name2id(probe.model(), mjOBJ_SITE, "R0_ir");
+  ASSERT_GE(site, 0);
+  const double face = probe.data()->site_xpos[3 * site] + 0.03;
+  CourseWorld w = FlatWorld();
+  w.worldbody_xml += "<geom name=\"wall\" type=\"box\" pos=\"" + std::to_string(face + 0.1) +
+                     " 0 0.1\" size=\"0.1 0.5 0.1\"/>";
+  Simulation cast(RobotXml(), w);
+  Simulation bare(RobotXml(), w, {}, {.leg_ir = false});
+  EXPECT_TRUE(cast.sensor_options().leg_ir);
+  EXPECT_FALSE(bare.sensor_options().leg_ir);
+  EXPECT_GT(cast.sensors().leg_ir[kR0], 0.2);
+  double seen = 0.0;
+  for (int t = 0; t <= 2 * kTicksPerSecond; ++t) {
+    MotorCommand c = StandingCommand();
+    const double phase = 2.0 * mjPI * t / 30.0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      c[TcMotor(static_cast<Leg>(leg))] = 0.3 * std::sin(phase + leg);
+      c[CtrMotor(static_cast<Leg>(leg))] = 0.6 + 0.3 * std::max(0.0, std::cos(phase + leg));
+    }
+    SensorFrame a = t == 0 ? cast.sensors() : cast.Step(c);
+    const SensorFrame b = t == 0 ? bare.sensors() : bare.Step(c);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      ASSERT_EQ(b.leg_ir[leg], 0.0) << "tick " << t;
+      seen = std::max(seen, a.leg_ir[leg]);
+    }
+    a.leg_ir = {};
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof(SensorFrame)), 0) << "tick " << t;
+  }
+  EXPECT_GT(seen, 0.2);
+  const mjModel* m = cast.model();
+  for (int i = 0; i < m->nq; ++i) ASSERT_EQ(cast.data()->qpos[i], bare.data()->qpos[i]) << i;
+  for (int i = 0; i < m->nv; ++i) ASSERT_EQ(cast.data()->qvel[i], bare.data()->qvel[i]) << i;
+  ExpectNoWarnings(cast);
+  ExpectNoWarnings(bare);
+}
+
 TEST(RobotModel, RandomRolloutKeepsJointsInRange) {
   Simulation sim(RobotXml(), FlatWorld());
   const mjModel* m = sim.model();

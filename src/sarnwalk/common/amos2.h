@@ -51,6 +51,7 @@ struct SensorFrame {
   std::array<double, kNumLegs> foot_contact{};    // [0, 1]: 0 = no contact, 1 = full stance load
   std::array<double, 2> front_range{};            // [0, 1] right (FR_us), left (FL_us); 1 = near
   std::array<double, kNumLegs> leg_ir{};          // [0, 1] per leg; 1 = near, 0 = nothing in range
+                                                  // (or not cast: sim::SensorOptions)
   std::array<double, 3> body_rpy{};               // rad: roll, pitch (+ = nose up), yaw
   std::array<double, 3> body_position{};          // m, world frame (simulation only)
 };

@@ -148,13 +148,13 @@ sim::CourseWorld PlaceStart(const sim::CourseWorld& world, const TrialParams& p)
 }  // namespace
 
 TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
-                   const TrialHooks& hooks)
+                   const TrialHooks& hooks, const sim::SensorOptions& sensors)
     : p_(trial.params),
       hooks_(hooks),
       world_(trial.course->Build(p_.seed)),
       controller_(control::MakeController(p_.controller, trial.controller)),
       // the goal (exit square, goal line) stays the course's; only the robot's start pose moves
-      sim_(robot_xml, PlaceStart(world_, p_), p_.sim),
+      sim_(robot_xml, PlaceStart(world_, p_), p_.sim, sensors),
       max_ticks_(std::lround(p_.duration / p_.sim.control_period)),
       frame_(sim_.Reset()),  // a new controller is already reset (control/controller.h)
       metrics_(frame_),
@@ -333,7 +333,8 @@ TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,
                      const TrialHooks& hooks) {
   RequireModels(trial);
   const auto wall_start = std::chrono::steady_clock::now();
-  TrialRun run(trial, robot_xml, hooks);
+  const bool observed = trial.params.record_series || hooks.on_tick || hooks.on_row;
+  TrialRun run(trial, robot_xml, hooks, {.leg_ir = observed});
   while (run.Tick()) {
   }
   TrialResult r = run.Finish();

@@ -186,7 +186,8 @@ struct TrialHooks {
 // forward models: RunTrial does).
 class TrialRun {
  public:
-  TrialRun(const ResolvedTrial& trial, const std::string& robot_xml, const TrialHooks& hooks);
+  TrialRun(const ResolvedTrial& trial, const std::string& robot_xml, const TrialHooks& hooks,
+           const sim::SensorOptions& sensors = {});
   // one control tick; false once the trial has ended (duration, instability, fall, goal).
   bool Tick();
   // one control tick with `command` instead of the controller's (which does not step): for an
@@ -228,7 +229,10 @@ class TrialRun {
 };
 
 // runs a resolved trial with the robot model text `robot_xml` (models/amos2.xml). Throws UserError
-// if it needs forward models and has none; numerical trouble is reported in the result.
+// if it needs forward models and has none; numerical trouble is reported in the result. The leg IR
+// rangefinders, which no controller reads, are cast only if the trial records its series or has an
+// on_tick or on_row hook (sim::SensorOptions): a bare trial, as in an experiment, runs without
+// them, with the same result.
 TrialResult RunTrial(const ResolvedTrial& trial, const std::string& robot_xml,
                      const TrialHooks& hooks = {});
 // RunTrial(ResolveTrial(params), robot_xml, hooks).

@@ -41,8 +41,8 @@ bool AllFinite(const mjtNum* v, int n) {
 }  // namespace
 
 Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
-                       const SimParams& params)
-    : params_(params), world_(world) {
+                       const SimParams& params, const SensorOptions& sensors)
+    : params_(params), sensors_(sensors), world_(world) {
   Validate(params_, "sim.");
   InstallMujocoHandlers();
   ScopedMessageSink scope(&sink_);
@@ -75,7 +75,9 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
     foot_body_[leg] = RequireId(m, mjOBJ_BODY, name + "_foot");
     foot_geom_[leg] = RequireId(m, mjOBJ_GEOM, name + "_foot");
     touch_adr_[leg] = SensorAdr(m, name + "_touch");
-    ir_adr_[leg] = SensorAdr(m, name + "_ir");
+    const int ir = RequireId(m, mjOBJ_SENSOR, name + "_ir");
+    ir_adr_[leg] = m->sensor_adr[ir];
+    if (!sensors_.leg_ir) m->sensor_type[ir] = mjSENS_USER;  // not cast (SensorOptions)
   }
   us_adr_ = {SensorAdr(m, "FR_us"), SensorAdr(m, "FL_us")};
   trunk_geom_ = {RequireId(m, mjOBJ_GEOM, "rear"), RequireId(m, mjOBJ_GEOM, "front")};
@@ -196,7 +198,9 @@ const SensorFrame& Simulation::Reset() {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     frame_.foot_contact[leg] = std::min(
         1.0, data_->sensordata[touch_adr_[leg]] / (params_.contact_full_load * weight_));
-    frame_.leg_ir[leg] = RangeValue(data_->sensordata[ir_adr_[leg]], kLegIrRange);
+    if (sensors_.leg_ir) {
+      frame_.leg_ir[leg] = RangeValue(data_->sensordata[ir_adr_[leg]], kLegIrRange);
+    }
   }
   for (int i = 0; i < 2; ++i) {
     frame_.front_range[i] = RangeValue(data_->sensordata[us_adr_[i]], kFrontRange);
@@ -259,8 +263,10 @@ void Simulation::Substep(const MotorCommand& command, SensorFrame& frame,
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double contact = std::min(1.0, d->sensordata[touch_adr_[leg]] / full_load);
     frame.foot_contact[leg] = std::max(frame.foot_contact[leg], contact);
-    frame.leg_ir[leg] =
-        std::max(frame.leg_ir[leg], RangeValue(d->sensordata[ir_adr_[leg]], kLegIrRange));
+    if (sensors_.leg_ir) {
+      frame.leg_ir[leg] =
+          std::max(frame.leg_ir[leg], RangeValue(d->sensordata[ir_adr_[leg]], kLegIrRange));
+    }
   }
   for (int i = 0; i < 2; ++i) {
     frame.front_range[i] =

@@ -60,6 +60,17 @@ struct SimParams {
   }
 };
 
+// which optional sensors a simulation computes. The six leg IR rangefinders feed no controller,
+// only the series' `ir_*` columns, the Python stepper's frames and the drawn rays; on rough ground
+// their rays are about a tenth of a physics step (MuJoCo's heightfield ray tests every cell under
+// the ray's path across the field). With leg_ir false MuJoCo does not cast them: their sensor type
+// becomes mjSENS_USER, whose value MuJoCo zeroes and leaves to mjcb_sensor, which sarnwalk never
+// sets; SensorFrame::leg_ir then reads 0 on every tick. Sensors do not act on the physics, so
+// every other value is the same, bit for bit.
+struct SensorOptions {
+  bool leg_ir = true;
+};
+
 enum class SimStatus : int { kOk, kUnstable, kCount };  // kUnstable: NaN, MuJoCo error or blow-up
 
 // `owner` false: the object belongs to someone else (Simulation::ReleaseModel, UseData)
@@ -97,7 +108,8 @@ class Simulation {
   // throws UserError with MuJoCo's message if the XML does not compile (or the compiler warns),
   // if params are out of range, or if the physics step is too long (RequireResolvableStep).
   // Calls Reset().
-  Simulation(const std::string& robot_xml, const CourseWorld& world, const SimParams& params = {});
+  Simulation(const std::string& robot_xml, const CourseWorld& world, const SimParams& params = {},
+             const SensorOptions& sensors = {});
 
   // puts the robot at the start pose in a standing posture (StandingCommand(), joints.h), lets it
   // settle for settle_time on the ground, then sets time to 0; returns the first sensor frame.
@@ -127,6 +139,7 @@ class Simulation {
   void UseData(mjData* data);
   const CourseWorld& world() const { return world_; }
   const SimParams& params() const { return params_; }
+  const SensorOptions& sensor_options() const { return sensors_; }
   // the composed MJCF (robot + course) that was compiled.
   const std::string& model_xml() const { return model_xml_; }
   // the last command applied (clipped), normalized.
@@ -154,6 +167,7 @@ class Simulation {
   void PlaceStanding();
 
   SimParams params_;
+  SensorOptions sensors_;
   CourseWorld world_;
   std::string model_xml_;
   UniqueMjModel model_;

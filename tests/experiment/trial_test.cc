@@ -223,12 +223,21 @@ TEST(Trial, ForwardModelsAreCheckedBeforeTheyAreThereAndWhenTheyCome) {
   EXPECT_EQ(RunTrial(t, RobotXml()).status, "ok");
 }
 
+// the two trials ended the same, bit for bit, in every measure of the walk.
+void ExpectSameEnd(const TrialResult& a, const TrialResult& b) {
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.distance_m, b.distance_m);
+  EXPECT_EQ(a.lateral_drift_m, b.lateral_drift_m);
+  EXPECT_EQ(a.heading_change_rad, b.heading_change_rad);
+  EXPECT_EQ(a.max_foot_sink_m, b.max_foot_sink_m);
+  EXPECT_EQ(a.max_abs_pitch_rad, b.max_abs_pitch_rad);
+  EXPECT_EQ(a.max_abs_roll_rad, b.max_abs_roll_rad);
+}
+
 TEST(Trial, SameSeedGivesBitIdenticalResult) {
   const TrialResult a = RunOnce("rough", "tetrapod", 4.0, {}, true);
   const TrialResult b = RunOnce("rough", "tetrapod", 4.0, {}, true);
-  EXPECT_EQ(a.distance_m, b.distance_m);
-  EXPECT_EQ(a.lateral_drift_m, b.lateral_drift_m);
-  EXPECT_EQ(a.max_foot_sink_m, b.max_foot_sink_m);
+  ExpectSameEnd(a, b);
   ASSERT_EQ(a.series.rows.size(), b.series.rows.size());
   EXPECT_EQ(a.series.rows, b.series.rows);
   EXPECT_EQ(a.series.columns.size(), a.series.rows.front().size());
@@ -239,12 +248,7 @@ TEST(Trial, SameSeedGivesBitIdenticalResult) {
 TEST(Trial, ABareRunEndsAsARecordedOne) {
   const TrialResult bare = RunOnce("obstacle", "tetrapod", 30.0);
   const TrialResult recorded = RunOnce("obstacle", "tetrapod", 30.0, {}, true);
-  EXPECT_EQ(bare.ticks, recorded.ticks);
-  EXPECT_EQ(bare.distance_m, recorded.distance_m);
-  EXPECT_EQ(bare.lateral_drift_m, recorded.lateral_drift_m);
-  EXPECT_EQ(bare.heading_change_rad, recorded.heading_change_rad);
-  EXPECT_EQ(bare.max_foot_sink_m, recorded.max_foot_sink_m);
-  EXPECT_EQ(bare.max_abs_pitch_rad, recorded.max_abs_pitch_rad);
+  ExpectSameEnd(bare, recorded);
   double seen = 0.0;  // the recorded run cast the rays, and they saw the obstacle
   const auto& cols = recorded.series.columns;
   for (size_t c = 0; c < cols.size(); ++c) {

@@ -195,16 +195,7 @@ const SensorFrame& Simulation::Reset() {
   frame_ = SensorFrame{};
   trunk_contact_ = {};
   AddTrunkContacts(trunk_contact_);
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    frame_.foot_contact[leg] = std::min(
-        1.0, data_->sensordata[touch_adr_[leg]] / (params_.contact_full_load * weight_));
-    if (sensors_.leg_ir) {
-      frame_.leg_ir[leg] = RangeValue(data_->sensordata[ir_adr_[leg]], kLegIrRange);
-    }
-  }
-  for (int i = 0; i < 2; ++i) {
-    frame_.front_range[i] = RangeValue(data_->sensordata[us_adr_[i]], kFrontRange);
-  }
+  AddSensorReadings(frame_);
   FillEndOfTick(frame_);
   return frame_;
 }
@@ -259,24 +250,28 @@ void Simulation::Substep(const MotorCommand& command, SensorFrame& frame,
   mjData* d = data_.get();
   mj_step1(m, d);  // kinematics, contacts, sensors of the current state
   AddTrunkContacts(trunk);
-  const double full_load = params_.contact_full_load * weight_;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double contact = std::min(1.0, d->sensordata[touch_adr_[leg]] / full_load);
-    frame.foot_contact[leg] = std::max(frame.foot_contact[leg], contact);
-    if (sensors_.leg_ir) {
-      frame.leg_ir[leg] =
-          std::max(frame.leg_ir[leg], RangeValue(d->sensordata[ir_adr_[leg]], kLegIrRange));
-    }
-  }
-  for (int i = 0; i < 2; ++i) {
-    frame.front_range[i] =
-        std::max(frame.front_range[i], RangeValue(d->sensordata[us_adr_[i]], kFrontRange));
-  }
+  AddSensorReadings(frame);
   for (int i = 0; i < kNumMotors; ++i) {
     const JointSpec spec = SpecOf(static_cast<Motor>(i));
     ApplyServo(m, d, qpos_[i], dof_[i], actuator_[i], spec, spec.ToAngle(command[i]));
   }
   mj_step2(m, d);
+}
+
+void Simulation::AddSensorReadings(SensorFrame& frame) const {
+  const mjtNum* data = data_->sensordata;
+  const double full_load = params_.contact_full_load * weight_;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double contact = std::min(1.0, data[touch_adr_[leg]] / full_load);
+    frame.foot_contact[leg] = std::max(frame.foot_contact[leg], contact);
+    if (sensors_.leg_ir) {
+      frame.leg_ir[leg] = std::max(frame.leg_ir[leg], RangeValue(data[ir_adr_[leg]], kLegIrRange));
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    frame.front_range[i] =
+        std::max(frame.front_range[i], RangeValue(data[us_adr_[i]], kFrontRange));
+  }
 }
 
 void Simulation::FillEndOfTick(SensorFrame& frame) const {

@@ -161,6 +161,10 @@ class Simulation {
   void Substep(const MotorCommand& command, SensorFrame& frame, std::array<bool, 2>& trunk);
   // sets trunk[k] if the rear (k = 0) or front (k = 1) box is in one of the current contacts.
   void AddTrunkContacts(std::array<bool, 2>& trunk) const;
+  // folds the current sensor data (after mj_step1 or mj_forward) into `frame`: each contact and
+  // range the larger of its value and the reading (the readings are >= 0, so on a zeroed frame
+  // the readings themselves).
+  void AddSensorReadings(SensorFrame& frame) const;
   bool CheckState();                 // false (and status set) if the state blew up
   void MarkUnstable(std::string reason);
   void FillEndOfTick(SensorFrame& frame) const;

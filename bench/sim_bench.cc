@@ -2,16 +2,20 @@
 // reported as simulated seconds per wall second ("rtf").
 //   BM_Walk60s       60 s on a flat plane, at 8, 4 and 16 substeps.
 //   BM_Options/C     15 s on course C (rough, obstacle, stairs; seed 1, the course's defaults),
-//                    three arms timed side by side in one run, alternating, the fastest of
+//                    four arms timed side by side in one run, alternating, the fastest of
 //                    `kRepeats` kept:
-//                      islands   MuJoCo's constraint islands on (models/amos2.xml without its
-//                                <flag island="disable"/>), every sensor cast;
-//                      model     the model as it is (islands off), every sensor cast;
-//                      bare      the model as it is without the leg IR rays, as in an
-//                                experiment's trials (sim::SensorOptions).
-//                    Counters: rtf_* per arm, and model / islands and bare / islands as ratios
-//                    of the rtf. The run is an error unless the three end in the same state, bit
-//                    for bit (qpos, qvel): neither option may change the physics.
+//                      defaults    MuJoCo's defaults: constraint islands on
+//                                  (models/amos2.xml without its <flag island="disable"/>) and
+//                                  the collision midphase on, every sensor cast;
+//                      no_islands  the model (islands off), the midphase on, every sensor cast;
+//                      model       the model as it is: islands off, the midphase by
+//                                  sim::MidphasePaysOff (off on the rough course), every sensor;
+//                      bare        the model as it is without the leg IR rays, as in an
+//                                  experiment's trials (sim::SensorOptions).
+//                    Counters: rtf_* per arm; islands_off = no_islands / defaults, midphase_rule =
+//                    model / no_islands and bare / defaults as ratios of the rtf. The run is an
+//                    error unless the four end in the same state, bit for bit (qpos, qvel): no
+//                    option may change the physics.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -88,9 +92,15 @@ struct ArmRun {
   std::vector<double> state;  // qpos and qvel at the end
 };
 
-ArmRun Walk(const std::string& robot, const CourseWorld& world, const SensorOptions& sensors) {
+// `midphase`: on, or as Simulation chooses it (MidphasePaysOff).
+ArmRun Walk(const std::string& robot, const CourseWorld& world, const SensorOptions& sensors,
+            bool midphase_on = false) {
   using Clock = std::chrono::steady_clock;
   Simulation sim(robot, world, SimParams{}, sensors);
+  if (midphase_on) {
+    sim.SetMidphase(true);
+    sim.Reset();
+  }
   const int ticks = static_cast<int>(std::lround(kWalk / sim.params().control_period));
   const auto start = Clock::now();
   for (int t = 0; t < ticks; ++t) sim.Step(Tripod(sim.time()));
@@ -106,6 +116,7 @@ ArmRun Walk(const std::string& robot, const CourseWorld& world, const SensorOpti
 
 void BM_Options(benchmark::State& state, const char* course) {
   constexpr int kRepeats = 7;
+  constexpr int kArms = 4;  // defaults, no_islands, model, bare
   const std::string robot = io::ReadFile(std::string(SARNWALK_SOURCE_DIR) + "/models/amos2.xml");
   if (robot.find(kIslandOff) == std::string::npos) {
     state.SkipWithError("models/amos2.xml has no island flag to compare against");
@@ -113,24 +124,27 @@ void BM_Options(benchmark::State& state, const char* course) {
   }
   const std::string islands = WithIslands(robot);
   const CourseWorld world = MakeCourse(course)->Build(1);
-  double best[3] = {1e300, 1e300, 1e300};
+  double best[kArms] = {1e300, 1e300, 1e300, 1e300};
   for (auto _ : state) {
     for (int r = 0; r < kRepeats; ++r) {
-      const ArmRun runs[3] = {Walk(islands, world, {}), Walk(robot, world, {}),
-                              Walk(robot, world, {.leg_ir = false})};
-      if (runs[0].state.empty() || runs[1].state != runs[0].state ||
-          runs[2].state != runs[0].state) {
-        state.SkipWithError("the arms do not end in the same state, bit for bit");
-        return;
+      const ArmRun runs[kArms] = {Walk(islands, world, {}, true), Walk(robot, world, {}, true),
+                                  Walk(robot, world, {}), Walk(robot, world, {.leg_ir = false})};
+      for (const ArmRun& run : runs) {
+        if (run.state.empty() || run.state != runs[0].state) {
+          state.SkipWithError("the arms do not end in the same state, bit for bit");
+          return;
+        }
       }
-      for (int a = 0; a < 3; ++a) best[a] = std::min(best[a], runs[a].seconds);
+      for (int a = 0; a < kArms; ++a) best[a] = std::min(best[a], runs[a].seconds);
     }
   }
-  state.counters["rtf_islands"] = kWalk / best[0];
-  state.counters["rtf_model"] = kWalk / best[1];
-  state.counters["rtf_bare"] = kWalk / best[2];
-  state.counters["model/islands"] = best[0] / best[1];
-  state.counters["bare/islands"] = best[0] / best[2];
+  state.counters["rtf_defaults"] = kWalk / best[0];
+  state.counters["rtf_no_islands"] = kWalk / best[1];
+  state.counters["rtf_model"] = kWalk / best[2];
+  state.counters["rtf_bare"] = kWalk / best[3];
+  state.counters["islands_off"] = best[0] / best[1];
+  state.counters["midphase_rule"] = best[1] / best[2];
+  state.counters["bare/defaults"] = best[0] / best[3];
 }
 BENCHMARK_CAPTURE(BM_Options, rough, "rough")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Options, obstacle, "obstacle")->Unit(benchmark::kSecond)->Iterations(1);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sarnwalk/common/error.h"
+#include "sarnwalk/sim/course.h"
 #include "sarnwalk/sim/joints.h"
 #include "sarnwalk/sim/mujoco_messages.h"
 #include "sarnwalk/sim/simulation.h"
@@ -324,6 +325,73 @@ TEST(RobotModel, FrontRangeSensorsSeeABoxAhead) {
   ExpectNoWarnings(walled);
 }
 
+// a stepping pattern that moves every leg: TC swings, CTr lifts, each leg in its own phase.
+MotorCommand Paddle(int tick) {
+  MotorCommand c = StandingCommand();
+  const double phase = 2.0 * mjPI * tick / 30.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    c[TcMotor(static_cast<Leg>(leg))] = 0.3 * std::sin(phase + leg);
+    c[CtrMotor(static_cast<Leg>(leg))] = 0.6 + 0.3 * std::max(0.0, std::cos(phase + leg));
+  }
+  return c;
+}
+
+void ExpectSameState(const Simulation& a, const Simulation& b) {
+  const mjModel* m = a.model();
+  for (int i = 0; i < m->nq; ++i) ASSERT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << i;
+  for (int i = 0; i < m->nv; ++i) ASSERT_EQ(a.data()->qvel[i], b.data()->qvel[i]) << i;
+}
+
+bool MidphaseOn(const Simulation& sim) {
+  return (sim.model()->opt.disableflags & mjDSBL_MIDPHASE) == 0;
+}
+
+// the midphase is left off where the world is planes and heightfields only (MidphasePaysOff)
+TEST(RobotModel, MidphaseOnlyAgainstOtherGeoms) {
+  for (const char* name : {"flat", "rough"}) {
+    EXPECT_FALSE(MidphaseOn(Simulation(RobotXml(), MakeCourse(name)->Build(1)))) << name;
+  }
+  for (const char* name : {"obstacle", "stairs", "gap", "mixed"}) {
+    EXPECT_TRUE(MidphaseOn(Simulation(RobotXml(), MakeCourse(name)->Build(1)))) << name;
+  }
+  CourseWorld w = FlatWorld();
+  w.worldbody_xml += "<geom type=\"sphere\" pos=\"3 0 0\" size=\"0.1\"/>";
+  EXPECT_TRUE(MidphaseOn(Simulation(RobotXml(), w)));
+}
+
+// with the midphase on or off, every frame and the state are the same bit for bit, on the rough
+// course (feet on the heightfield) and on the obstacle course with the box under the front legs.
+TEST(RobotModel, MidphaseChangesNothing) {
+  CourseWorld rough = MakeCourse("rough")->Build(1);
+  CourseWorld boxed = FlatWorld();  // the robot stands on a 0.01 m slab
+  boxed.worldbody_xml += "<geom type=\"box\" pos=\"0 0 0.005\" size=\"0.6 0.6 0.005\"/>";
+  boxed.ground_z = 0.01;
+  for (const CourseWorld* w : {&rough, &boxed}) {
+    Simulation chosen(RobotXml(), *w);
+    Simulation other(RobotXml(), *w);
+    other.SetMidphase(!MidphaseOn(chosen));
+    ASSERT_NE(MidphaseOn(chosen), MidphaseOn(other));
+    other.Reset();
+    const mjModel* m = chosen.model();
+    int world_contacts = 0;  // contacts with a geom other than the floor plane
+    for (int t = 0; t < 3 * kTicksPerSecond; ++t) {
+      const SensorFrame a = chosen.Step(Paddle(t));
+      const SensorFrame b = other.Step(Paddle(t));
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof(SensorFrame)), 0) << "tick " << t;
+      for (int i = 0; i < chosen.data()->ncon; ++i) {
+        const mjContact& c = chosen.data()->contact[i];
+        for (int g : c.geom) {
+          if (g >= 0 && m->geom_bodyid[g] == 0 && m->geom_type[g] != mjGEOM_PLANE) ++world_contacts;
+        }
+      }
+    }
+    EXPECT_GT(world_contacts, 3 * kTicksPerSecond) << "the feet should stand on the terrain";
+    ExpectSameState(chosen, other);
+    ExpectNoWarnings(chosen);
+    ExpectNoWarnings(other);
+  }
+}
+
 // the leg IR rangefinders left out (SensorOptions): they read 0, and every other value, the
 // state included, is the same bit for bit as with them, also where they see something.
 TEST(RobotModel, LegIrRaysLeftOutChangeNothingElse) {
@@ -342,14 +410,8 @@ TEST(RobotModel, LegIrRaysLeftOutChangeNothingElse) {
   EXPECT_GT(cast.sensors().leg_ir[kR0], 0.2);
   double seen = 0.0;
   for (int t = 0; t <= 2 * kTicksPerSecond; ++t) {
-    MotorCommand c = StandingCommand();
-    const double phase = 2.0 * mjPI * t / 30.0;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      c[TcMotor(static_cast<Leg>(leg))] = 0.3 * std::sin(phase + leg);
-      c[CtrMotor(static_cast<Leg>(leg))] = 0.6 + 0.3 * std::max(0.0, std::cos(phase + leg));
-    }
-    SensorFrame a = t == 0 ? cast.sensors() : cast.Step(c);
-    const SensorFrame b = t == 0 ? bare.sensors() : bare.Step(c);
+    SensorFrame a = t == 0 ? cast.sensors() : cast.Step(Paddle(t));
+    const SensorFrame b = t == 0 ? bare.sensors() : bare.Step(Paddle(t));
     for (int leg = 0; leg < kNumLegs; ++leg) {
       ASSERT_EQ(b.leg_ir[leg], 0.0) << "tick " << t;
       seen = std::max(seen, a.leg_ir[leg]);
@@ -358,9 +420,7 @@ TEST(RobotModel, LegIrRaysLeftOutChangeNothingElse) {
     ASSERT_EQ(std::memcmp(&a, &b, sizeof(SensorFrame)), 0) << "tick " << t;
   }
   EXPECT_GT(seen, 0.2);
-  const mjModel* m = cast.model();
-  for (int i = 0; i < m->nq; ++i) ASSERT_EQ(cast.data()->qpos[i], bare.data()->qpos[i]) << i;
-  for (int i = 0; i < m->nv; ++i) ASSERT_EQ(cast.data()->qvel[i], bare.data()->qvel[i]) << i;
+  ExpectSameState(cast, bare);
   ExpectNoWarnings(cast);
   ExpectNoWarnings(bare);
 }

@@ -52,6 +52,7 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
   mjModel* m = model_.get();
   WriteHeightfields(m, world);
   m->opt.timestep = params_.control_period / params_.substeps;
+  SetMidphase(MidphasePaysOff(m));
 
   rear_body_ = RequireId(m, mjOBJ_BODY, "rear");
   front_body_ = RequireId(m, mjOBJ_BODY, "front");
@@ -94,6 +95,22 @@ Simulation::Simulation(const std::string& robot_xml, const CourseWorld& world,
   data_.reset(mj_makeData(m));
   if (!data_) throw UserError("MuJoCo: cannot allocate mjData");
   Reset();
+}
+
+bool MidphasePaysOff(const mjModel* m) {
+  const int first = m->body_geomadr[0];
+  for (int g = first; g < first + m->body_geomnum[0]; ++g) {
+    if (m->geom_type[g] != mjGEOM_PLANE && m->geom_type[g] != mjGEOM_HFIELD) return true;
+  }
+  return false;
+}
+
+void Simulation::SetMidphase(bool on) {
+  if (on) {
+    model_->opt.disableflags &= ~mjDSBL_MIDPHASE;
+  } else {
+    model_->opt.disableflags |= mjDSBL_MIDPHASE;
+  }
 }
 
 double ShortestTimeConstant(const mjModel* m) {

@@ -71,6 +71,17 @@ struct SensorOptions {
   bool leg_ir = true;
 };
 
+// whether MuJoCo's collision midphase pays off for the compiled world (mjDSBL_MIDPHASE). For a
+// body pair with more than one geom (the world body holds the whole course), MuJoCo either walks
+// the two bodies' trees of oriented bounding boxes to find the geom pairs worth testing (the
+// midphase), or tests every geom pair of the two after a bounding-sphere check. Both give the same
+// contacts in the same order (MuJoCo sorts the tree's contacts into the pairs' order), so it is a
+// choice of speed only. The trees pay off against boxes, whose narrow phase with a capsule is dear;
+// against planes and heightfields they do not (the heightfield collider begins with cheap bound
+// tests of its own). So: false when every geom of the world body is a plane or a heightfield (the
+// flat and the rough course), true otherwise. Simulation sets the flag by it.
+bool MidphasePaysOff(const mjModel* m);
+
 enum class SimStatus : int { kOk, kUnstable, kCount };  // kUnstable: NaN, MuJoCo error or blow-up
 
 // `owner` false: the object belongs to someone else (Simulation::ReleaseModel, UseData)
@@ -136,6 +147,10 @@ class Simulation {
   // that one and frees its own; `data` stays the caller's. Steps on the shared objects give the
   // same bits as on the own ones.
   mjModel* ReleaseModel();
+  // the collision midphase on or off (MidphasePaysOff chooses it at construction): the same
+  // trajectories either way, for the tests and the benchmark that check it. Takes effect from the
+  // next step; Reset() to settle again under it.
+  void SetMidphase(bool on);
   void UseData(mjData* data);
   const CourseWorld& world() const { return world_; }
   const SimParams& params() const { return params_; }

@@ -360,7 +360,7 @@ TEST(RobotModel, MidphaseOnlyAgainstOtherGeoms) {
 }
 
 // with the midphase on or off, every frame and the state are the same bit for bit, on the rough
-// course (feet on the heightfield) and on the obstacle course with the box under the front legs.
+// course (the feet on its heightfield) and on a box slab under the whole robot.
 TEST(RobotModel, MidphaseChangesNothing) {
   CourseWorld rough = MakeCourse("rough")->Build(1);
   CourseWorld boxed = FlatWorld();  // the robot stands on a 0.01 m slab

@@ -92,7 +92,7 @@ struct ArmRun {
   std::vector<double> state;  // qpos and qvel at the end
 };
 
-// `midphase`: on, or as Simulation chooses it (MidphasePaysOff).
+// `midphase_on`: the collision midphase on; false: as Simulation chose it (MidphasePaysOff).
 ArmRun Walk(const std::string& robot, const CourseWorld& world, const SensorOptions& sensors,
             bool midphase_on = false) {
   using Clock = std::chrono::steady_clock;

@@ -74,6 +74,7 @@ SensorFrame FrameOf(const io::Table& t, const std::map<std::string, size_t>& col
     f.leg_ir[i] = at("ir_" + std::string(kLegNames[i]));
   }
   f.front_range = {at("range_FR"), at("range_FL")};
+  f.trunk_contact = {at("trunk_contact_rear"), at("trunk_contact_front")};
   f.body_rpy = {at("roll"), at("pitch"), at("yaw")};
   f.body_position = {at("x"), at("y"), at("z")};
   return f;

@@ -273,7 +273,7 @@ TEST(RobotModel, FootPenetrationsAreThoseOfTheFootContacts) {
   }
 }
 
-// the trunk-contact diagnostic against MuJoCo's contact list, by geom name (rear, front).
+// the trunk-contact sensor against MuJoCo's contact list, by geom name (rear, front).
 TEST(RobotModel, TrunkContactIsTheBoxesTouchingTheGround) {
   Simulation sim(RobotXml(), FlatWorld());
   const auto by_name = [&sim](const std::string& geom) {
@@ -287,20 +287,20 @@ TEST(RobotModel, TrunkContactIsTheBoxesTouchingTheGround) {
     }
     return false;
   };
-  EXPECT_FALSE(sim.trunk_contact()[0]);  // standing, after the settling
-  EXPECT_FALSE(sim.trunk_contact()[1]);
+  EXPECT_EQ(sim.sensors().trunk_contact[0], 0.0);  // standing, after the settling
+  EXPECT_EQ(sim.sensors().trunk_contact[1], 0.0);
   MotorCommand c = StandingCommand();
   for (int t = 0; t < kTicksPerSecond; ++t) sim.Step(c);
-  EXPECT_FALSE(sim.trunk_contact()[0]);
-  EXPECT_FALSE(sim.trunk_contact()[1]);
+  EXPECT_EQ(sim.sensors().trunk_contact[0], 0.0);
+  EXPECT_EQ(sim.sensors().trunk_contact[1], 0.0);
   EXPECT_FALSE(by_name("rear"));
   for (int leg = 0; leg < kNumLegs; ++leg) c[CtrMotor(static_cast<Leg>(leg))] = 1.0;  // all up
   for (int t = 0; t < 2 * kTicksPerSecond; ++t) sim.Step(c);
   EXPECT_TRUE(by_name("rear"));  // the trunk lies on the floor
-  EXPECT_TRUE(sim.trunk_contact()[0]);
+  EXPECT_EQ(sim.sensors().trunk_contact[0], 1.0);
   // the tick's contacts include its last physics step's
   if (by_name("front")) {
-    EXPECT_TRUE(sim.trunk_contact()[1]);
+    EXPECT_EQ(sim.sensors().trunk_contact[1], 1.0);
   }
   ExpectNoWarnings(sim);
 }

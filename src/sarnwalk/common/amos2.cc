@@ -34,6 +34,7 @@ void CheckSensorFrame(const SensorFrame& f) {
   CheckRange(f.foot_contact, "foot_contact", kLegNames, 0.0, 1.0);
   CheckRange(f.front_range, "front_range", kRangeNames, 0.0, 1.0);
   CheckRange(f.leg_ir, "leg_ir", kLegNames, 0.0, 1.0);
+  CheckRange(f.trunk_contact, "trunk_contact", kTrunkNames, 0.0, 1.0);
 }
 
 }  // namespace sarnwalk

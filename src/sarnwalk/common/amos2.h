@@ -33,6 +33,8 @@ inline constexpr std::array<std::string_view, kNumMotors> kMotorNames = {
     "CL1", "CL2", "FR0", "FR1", "FR2", "FL0", "FL1", "FL2", "BJ"};
 inline constexpr std::array<std::string_view, kNumLegs> kLegNames = {"R0", "R1", "R2",
                                                                       "L0", "L1", "L2"};
+// the two boxes of the trunk, in SensorFrame::trunk_contact's order.
+inline constexpr std::array<std::string_view, 2> kTrunkNames = {"rear", "front"};
 
 // the TC, CTr and FTi motor of a leg.
 constexpr Motor TcMotor(Leg leg) { return static_cast<Motor>(static_cast<int>(kTR0) + static_cast<int>(leg)); }
@@ -52,12 +54,15 @@ struct SensorFrame {
   std::array<double, 2> front_range{};            // [0, 1] right (FR_us), left (FL_us); 1 = near
   std::array<double, kNumLegs> leg_ir{};          // [0, 1] per leg; 1 = near, 0 = nothing in range
                                                   // (or not cast: sim::SensorOptions)
+  std::array<double, 2> trunk_contact{};          // [0, 1] rear, front trunk box; 1 = touches the
+                                                  // ground (own addition: AMOS II has no such
+                                                  // sensor; a bump switch under each box would do)
   std::array<double, 3> body_rpy{};               // rad: roll, pitch (+ = nose up), yaw
   std::array<double, 3> body_position{};          // m, world frame (simulation only)
 };
 
-// checks the sensors (joint angles finite; foot contacts, range sensors and leg IR in [0, 1]);
-// throws UserError naming the first bad one and its range, e.g.
+// checks the sensors (joint angles finite; foot contacts, range sensors, leg IR and trunk contacts
+// in [0, 1]); throws UserError naming the first bad one and its range, e.g.
 // "sensor foot_contact R0 must be in [0, 1], got nan". Controllers call it on what they read.
 void CheckSensorFrame(const SensorFrame& frame);
 

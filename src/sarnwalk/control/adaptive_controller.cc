@@ -145,6 +145,11 @@ constexpr Signal<C> kAdaptiveSignals[] = {
      .meaning = "face escape: the side it turns to, +1 left, -1 right, 0 not escaping",
      .symbol = "",
      .read = [](const C& c, int) { return static_cast<double>(c.escape_state().turn); }},
+    {.name = "belly_lift",
+     .meaning = "belly lift: low-passed belly contact times the hind feet's contact (0 while the "
+                "lift is off)",
+     .symbol = "b",
+     .read = [](const C& c, int) { return c.belly_state().lift; }},
 };
 
 }  // namespace
@@ -165,6 +170,7 @@ AdaptiveController::AdaptiveController(const ControllerConfig& config)
   Validate(params_.climb);
   Validate(params_.heading);
   Validate(params_.escape);
+  Validate(params_.belly);
   hold_heading_ = params_.heading.gain > 0.0 && params_.direction == "forward";
   escape_ = params_.escape.gain > 0.0 && params_.direction == "forward";
   const LegModels* models = config.forward_models;
@@ -195,6 +201,7 @@ void AdaptiveController::Reset() {
   ctr_.fill(-1.0);
   heading_ = HeadingState{};
   escape_state_ = EscapeState{};
+  belly_state_ = BellyState{};
   // settle phase 2 (SettleParams): network and models settle, no command is sent
   for (int t = 0; t < params_.settle.network_ticks; ++t) {
     network_.Step(neural::LegAdaptation{});
@@ -219,8 +226,10 @@ const MotorCommand& AdaptiveController::Step(const SensorFrame& sensors) {
   // the posture offsets (the body lift) act from the first tick in both conditions
   neural::LegAdaptation applied = adaptation_;
   if (reflex_gain_ != 1.0) ScaleOffsets(reflex_gain_, applied);
+  const double belly =
+      params_.belly.gain > 0.0 ? StepBelly(params_.belly, sensors, belly_state_) : 0.0;
   for (int i = 0; i < kNumLegs; ++i) {
-    applied.ctr_offset_deg[i] += params_.reflex.stance_ctr;
+    applied.ctr_offset_deg[i] += params_.reflex.stance_ctr + belly;
     applied.fti_offset_deg[i] += params_.reflex.stance_fti;
   }
   if (hold_heading_ || escape_) {

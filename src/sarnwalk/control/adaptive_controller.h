@@ -14,8 +14,9 @@
 // sending a command (controller.h, SettleParams: the reservoirs' start transient otherwise gives
 // prediction errors of MSE > 1 for ~400 ticks, which the accumulators would take for terrain). The
 // posture offsets `reflex.stance_ctr/stance_fti` (the original controller's body lift) are added to
-// every leg's CTr/FTi offsets from the first tick; both act in both conditions, so the control
-// condition still differs only by having no forward-model reflexes.
+// every leg's CTr/FTi offsets from the first tick, and with belly.gain > 0 the belly lift
+// (belly_lift.h) from the trunk's and the hind feet's contacts; all act in both conditions, so the
+// control condition still differs only by having no forward-model reflexes.
 //
 // One tick (sensors of the last tick in, commands out):
 //   1. Delta = RF(t-1) - FC(t-1) per leg, with RF(t-1) predicted from the efference copy m_C(t-1)
@@ -73,6 +74,7 @@ class AdaptiveController final : public Controller {
 
   const ReflexState& reflex_state() const { return reflexes_.state(); }
   const EscapeState& escape_state() const { return escape_state_; }
+  const BellyState& belly_state() const { return belly_state_; }
   const neural::LegAdaptation& adaptation() const { return adaptation_; }
   const std::array<double, kNumLegs>& prediction() const { return rf_; }
   // what the reflexes stepped on in the last tick (zeros after a reset and in the first tick).
@@ -100,6 +102,7 @@ class AdaptiveController final : public Controller {
   bool hold_heading_ = false;  // heading.gain > 0 and the direction forward
   EscapeState escape_state_;
   bool escape_ = false;  // escape.gain > 0 and the direction forward
+  BellyState belly_state_;
 };
 
 }  // namespace sarnwalk::control

@@ -16,6 +16,7 @@
 #include "sarnwalk/common/amos2.h"
 #include "sarnwalk/common/params.h"
 #include "sarnwalk/control/behaviour.h"
+#include "sarnwalk/control/belly_lift.h"
 #include "sarnwalk/control/escape.h"
 #include "sarnwalk/control/heading.h"
 #include "sarnwalk/control/reflexes.h"
@@ -76,6 +77,7 @@ struct ControllerConfig {
   ClimbParams climb;
   HeadingParams heading;
   EscapeParams escape;
+  BellyParams belly;
   // for the autonomous controller (not in the field list: set by the trial)
   TerrainParams terrain;
   AutonomousParams autonomous;

@@ -36,7 +36,6 @@ struct TickSample {
   const SensorFrame* frame;
   const MotorCommand* command;
   int terrain_truth;  // sim::TerrainTruth under and ahead of the front body
-  const std::array<bool, 2>* trunk_contact;  // sim::Simulation::trunk_contact
 };
 
 // m: the terrain truth covers the stretch from the front body's centre this far ahead, the reach
@@ -44,7 +43,6 @@ struct TickSample {
 constexpr double kTruthAhead = 0.25;
 
 constexpr std::array<std::string_view, 2> kRangeNames = {"FR", "FL"};
-constexpr std::array<std::string_view, 2> kTrunkNames = {"rear", "front"};
 
 // the sensors, the body pose and the motor commands (the first columns of series.csv).
 constexpr control::Signal<TickSample> kTickSignals[] = {
@@ -107,8 +105,8 @@ constexpr control::Signal<TickSample> kTickSignals[] = {
      .read = [](const TickSample& s, int) { return static_cast<double>(s.terrain_truth); }},
     {.name = "trunk_contact",
      .meaning = "1 if the rear / front box of the trunk touched the ground in this tick (any "
-                "physics step), else 0: a belly on an edge; the simulation's, not a robot sensor",
-     .read = [](const TickSample& s, int k) { return (*s.trunk_contact)[k] ? 1.0 : 0.0; },
+                "physics step), else 0: a belly on an edge (own addition, read by the belly lift)",
+     .read = [](const TickSample& s, int k) { return s.frame->trunk_contact[k]; },
      .index_names = kTrunkNames},
 };
 
@@ -181,8 +179,7 @@ TrialRun::TrialRun(const ResolvedTrial& trial, const std::string& robot_xml,
 void TrialRun::Record(const MotorCommand& command) {
   row_.clear();
   const int truth = sim::TerrainTruth(world_, FrontX(), kTruthAhead);  // -1 without sections
-  control::AppendSignals<TickSample>(kTickSignals,
-                                     {&frame_, &command, truth, &sim_.trunk_contact()}, row_);
+  control::AppendSignals<TickSample>(kTickSignals, {&frame_, &command, truth}, row_);
   controller_->AppendSignals(row_);
   if (p_.record_series) r_.series.rows.push_back(row_);
   if (hooks_.on_row) hooks_.on_row(columns_, row_);
@@ -293,6 +290,7 @@ ResolvedTrial ResolveTrial(const TrialParams& params) {
   c.climb = params.climb;
   c.heading = params.heading;
   c.escape = params.escape;
+  c.belly = params.belly;
   c.terrain = params.terrain;
   c.autonomous = params.autonomous;
   CheckController(params.controller, c.gait);

@@ -67,6 +67,7 @@ struct TrialParams {
   control::ClimbParams climb;
   control::HeadingParams heading;
   control::EscapeParams escape;
+  control::BellyParams belly;
   // the autonomous controller (control/autonomous_controller.h)
   control::TerrainParams terrain;
   control::AutonomousParams autonomous;
@@ -129,6 +130,7 @@ struct TrialParams {
     v.Section("climb", climb);
     v.Section("heading", heading);
     v.Section("escape", escape);
+    v.Section("belly", belly);
     v.Section("terrain", terrain);
     v.Section("autonomous", autonomous);
   }

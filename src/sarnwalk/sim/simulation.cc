@@ -210,8 +210,7 @@ const SensorFrame& Simulation::Reset() {
   // the first frame: sensors of the settled state
   mj_forward(model_.get(), data_.get());
   frame_ = SensorFrame{};
-  trunk_contact_ = {};
-  AddTrunkContacts(trunk_contact_);
+  AddTrunkContacts(frame_);
   AddSensorReadings(frame_);
   FillEndOfTick(frame_);
   return frame_;
@@ -250,23 +249,23 @@ bool Simulation::CheckState() {
   return true;
 }
 
-void Simulation::AddTrunkContacts(std::array<bool, 2>& trunk) const {
+void Simulation::AddTrunkContacts(SensorFrame& frame) const {
   // robot geoms collide only with the world (models/amos2.xml): a trunk box's contact is with it
   const mjData* d = data_.get();
   for (int c = 0; c < d->ncon; ++c) {
     for (int k = 0; k < 2; ++k) {
-      trunk[k] = trunk[k] || d->contact[c].geom1 == trunk_geom_[k] ||
-                 d->contact[c].geom2 == trunk_geom_[k];
+      if (d->contact[c].geom1 == trunk_geom_[k] || d->contact[c].geom2 == trunk_geom_[k]) {
+        frame.trunk_contact[k] = 1.0;
+      }
     }
   }
 }
 
-void Simulation::Substep(const MotorCommand& command, SensorFrame& frame,
-                         std::array<bool, 2>& trunk) {
+void Simulation::Substep(const MotorCommand& command, SensorFrame& frame) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_step1(m, d);  // kinematics, contacts, sensors of the current state
-  AddTrunkContacts(trunk);
+  AddTrunkContacts(frame);
   AddSensorReadings(frame);
   for (int i = 0; i < kNumMotors; ++i) {
     const JointSpec spec = SpecOf(static_cast<Motor>(i));
@@ -317,10 +316,9 @@ const SensorFrame& Simulation::Step(const MotorCommand& command) {
     command_[i] = std::clamp(command[i], -1.0, 1.0);
   }
   SensorFrame frame{};
-  std::array<bool, 2> trunk{};
   try {
     for (int s = 0; s < params_.substeps; ++s) {
-      Substep(command_, frame, trunk);
+      Substep(command_, frame);
       if (!CheckState()) return frame_;
     }
   } catch (const MujocoError& e) {
@@ -329,7 +327,6 @@ const SensorFrame& Simulation::Step(const MotorCommand& command) {
   }
   FillEndOfTick(frame);
   frame_ = frame;
-  trunk_contact_ = trunk;
   return frame_;
 }
 

@@ -21,8 +21,9 @@
 //   body_rpy       roll (+ = left side up), pitch (+ = nose up), yaw (+ = turning left) of the rear
 //                  body, from its quaternion (Z-Y-X Euler angles), at the end of the tick.
 //   body_position  rear-body centre (m, world) at the end of the tick.
-// Not a sensor of the robot, a diagnostic for the series (trunk_contact): whether the rear and the
-// front box of the trunk touched the world in any of the tick's substeps (a belly on an edge).
+//   trunk_contact  1 if the rear / front box of the trunk touched the world in any of the tick's
+//                  substeps (a belly on an edge), else 0. AMOS II has no such sensor; the belly
+//                  lift (control/belly_lift.h) reads it.
 // Instability: NaN/inf in qpos/qvel/qacc, |qvel| > max_velocity, a MuJoCo warning (bad qacc, buffer
 // overflow, ...) or a MuJoCo error -> status kUnstable with a reason; Step() is then a no-op that
 // returns the last frame. Runs are deterministic: the same inputs give bit-identical frames.
@@ -135,9 +136,6 @@ class Simulation {
   int warning_count() const { return sink_.warnings; }
   double time() const;
   const SensorFrame& sensors() const { return frame_; }
-  // the last tick's trunk contacts, {rear box, front box} (a diagnostic, above; after Reset those
-  // of the settled state).
-  const std::array<bool, 2>& trunk_contact() const { return trunk_contact_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   // sharing the MuJoCo objects with another owner (MuJoCo's Python package, whose MjModel takes
@@ -173,9 +171,10 @@ class Simulation {
   void FootPenetrations(std::vector<double>& out) const;
 
  private:
-  void Substep(const MotorCommand& command, SensorFrame& frame, std::array<bool, 2>& trunk);
-  // sets trunk[k] if the rear (k = 0) or front (k = 1) box is in one of the current contacts.
-  void AddTrunkContacts(std::array<bool, 2>& trunk) const;
+  void Substep(const MotorCommand& command, SensorFrame& frame);
+  // sets frame.trunk_contact[k] to 1 if the rear (k = 0) or front (k = 1) box is in one of the
+  // current contacts.
+  void AddTrunkContacts(SensorFrame& frame) const;
   // folds the current sensor data (after mj_step1 or mj_forward) into `frame`: each contact and
   // range the larger of its value and the reading (the readings are >= 0, so on a zeroed frame
   // the readings themselves).
@@ -192,7 +191,6 @@ class Simulation {
   UniqueMjModel model_;
   UniqueMjData data_;
   SensorFrame frame_;
-  std::array<bool, 2> trunk_contact_{};
   MotorCommand command_{};
   SimStatus status_ = SimStatus::kOk;
   std::string status_reason_;

@@ -4,10 +4,11 @@ Registered on import (``import sarnwalk.gym``) as ``sarnwalk/AmosFlat-v0``, ``Am
 ``AmosRough-v0``, ``AmosObstacle-v0`` and ``AmosStairs-v0`` (one per course of the C++ core, with
 the course's default parameters).
 
-Observation (float64, 36): the 19 joint angles (normalized like the motor commands, about
+Observation (float64, 38): the 19 joint angles (normalized like the motor commands, about
 [-1, 1]; order TR0 TR1 TR2 TL0 TL1 TL2, CR0 ... CL2, FR0 ... FL2, BJ), the 6 foot contacts
 ([0, 1]; R0 R1 R2 L0 L1 L2), body roll, pitch and yaw (rad), the 2 front range sensors ([0, 1],
-right and left, 1 = near) and the 6 leg infrared sensors ([0, 1]).
+right and left, 1 = near), the 6 leg infrared sensors ([0, 1]) and the 2 trunk contacts (rear
+and front box, 1 = touching the ground; a sensor AMOS II does not have).
 
 Actions (``action_mode``):
   * ``"motors"``: the 19 motor commands, each in [-1, 1] (the servo targets; the neural
@@ -48,8 +49,8 @@ FALL_PENALTY = 1.0
 
 def _observation_space() -> spaces.Box:
     inf = np.inf
-    low = np.array([-inf] * 19 + [0.0] * 6 + [-math.pi] * 3 + [0.0] * 8)
-    high = np.array([inf] * 19 + [1.0] * 6 + [math.pi] * 3 + [1.0] * 8)
+    low = np.array([-inf] * 19 + [0.0] * 6 + [-math.pi] * 3 + [0.0] * 10)
+    high = np.array([inf] * 19 + [1.0] * 6 + [math.pi] * 3 + [1.0] * 10)
     assert low.size == OBSERVATION_SIZE
     return spaces.Box(low, high, dtype=np.float64)
 

@@ -19,8 +19,8 @@ namespace sarnwalk::python {
 namespace {
 
 // the observation: joint angles (19), foot contacts (6), body roll, pitch, yaw (3), front range
-// sensors (2), leg infrared sensors (6).
-constexpr size_t kObservationSize = size_t{kNumMotors} + 3 + 2 + 2 * size_t{kNumLegs};
+// sensors (2), leg infrared sensors (6), trunk contacts (2: rear, front).
+constexpr size_t kObservationSize = size_t{kNumMotors} + 3 + 2 + 2 * size_t{kNumLegs} + 2;
 
 using Observation = nb::ndarray<double, nb::numpy, nb::shape<kObservationSize>, nb::c_contig>;
 using Command = nb::ndarray<const double, nb::shape<kNumMotors>, nb::c_contig>;
@@ -84,7 +84,8 @@ class Trial {
     o = std::copy(f.foot_contact.begin(), f.foot_contact.end(), o);
     o = std::copy(f.body_rpy.begin(), f.body_rpy.end(), o);
     o = std::copy(f.front_range.begin(), f.front_range.end(), o);
-    std::copy(f.leg_ir.begin(), f.leg_ir.end(), o);
+    o = std::copy(f.leg_ir.begin(), f.leg_ir.end(), o);
+    std::copy(f.trunk_contact.begin(), f.trunk_contact.end(), o);
   }
 
   control::AdaptiveController& Adaptive() {

@@ -21,7 +21,8 @@ TEST(SensorFrame, BadValuesNameTheSensorAndTheRange) {
   EXPECT_EQ(ErrorOf([&] { CheckSensorFrame(f); }), "sensor front_range FL_us must be in [0, 1], got 1.5");
   f.front_range[1] = 0.0;
   f.trunk_contact[0] = -0.5;
-  EXPECT_EQ(ErrorOf([&] { CheckSensorFrame(f); }), "sensor trunk_contact rear must be in [0, 1], got -0.5");
+  EXPECT_EQ(ErrorOf([&] { CheckSensorFrame(f); }),
+            "sensor trunk_contact rear must be in [0, 1], got -0.5");
   f.trunk_contact[0] = 1.0;
   f.joint_angle[kCR2] = 1.02;  // overshoot at a joint limit is fine
   EXPECT_EQ(ErrorOf([&] { CheckSensorFrame(f); }), "");

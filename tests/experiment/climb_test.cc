@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
+#include <string>
 
 #include "support/adaptive_trial.h"
 
@@ -31,16 +33,13 @@ TEST(Climb, OnlyTheForwardModelsClimbA15cmObstacle) {
   EXPECT_EQ(n.sarn_falls, 0);
 }
 
-// stairs with 0.30 m treads, shorter than the trunk: with the stairs course's leveling (the rear
-// legs push by the nose-up pitch, climbing.h) SARN gets on top; without it the rear body rests on
-// the first riser's edge until the time-out. Measured in `experiment generalization`, seeds 1-10:
-// 10 of 10 with it, 0 of 10 (all time-outs) without it (with the searching gain of 1 of before;
-// the stairs course's gain of 3 keeps 10 of 10 with it).
-TEST(Climb, TheLevelingTakesStairsWithTreadsShorterThanTheTrunk) {
+// SARN on stairs with `tread`, seeds 1 and 2, 400 s, stopping at the goal: the stairs course's
+// defaults, and the same with `off` applied. The mechanism `off` removes takes the treads: every
+// trial succeeds with it and times out without it, and none falls.
+void ExpectOnlyWithIt(const std::string& tread, const std::function<void(TrialParams&)>& off) {
   for (int seed = 1; seed <= 2; ++seed) {
     TrialParams p = TrialDefaultsFor("stairs");
-    ASSERT_GT(p.reflex.climb_legs.level_gain, 0.0);  // the stairs course's default
-    p.course_params = {"tread=0.3"};
+    p.course_params = {"tread=" + tread};
     p.controller = "adaptive";
     p.forward_model = "sarn";
     p.seed = static_cast<std::uint64_t>(seed);
@@ -48,14 +47,34 @@ TEST(Climb, TheLevelingTakesStairsWithTreadsShorterThanTheTrunk) {
     p.stop_at_goal = true;
     p.models = LoadOrTrainModels("sarn", "", testing::RobotXml());
     const TrialResult with = RunTrial(p, testing::RobotXml());
-    p.reflex.climb_legs.level_gain = 0.0;
+    off(p);
     const TrialResult without = RunTrial(p, testing::RobotXml());
-    std::printf("tread 0.30 seed %d: with %d (%.1f s), without %d (%.2f m)\n", seed, with.success,
-                with.traverse_time_s, without.success, without.distance_m);
+    std::printf("tread %s seed %d: with %d (%.1f s), without %d (%.2f m)\n", tread.c_str(), seed,
+                with.success, with.traverse_time_s, without.success, without.distance_m);
     EXPECT_TRUE(with.success) << "seed " << seed << ": " << with.reason;
     EXPECT_FALSE(without.success) << "seed " << seed;
     EXPECT_FALSE(without.fell) << "seed " << seed << ": " << without.reason;
   }
+}
+
+// stairs with 0.30 m treads, shorter than the trunk: with the stairs course's leveling (the rear
+// legs push by the nose-up pitch, climbing.h) SARN gets on top; without it the rear body rests on
+// the first riser's edge until the time-out. Measured in `experiment generalization`, seeds 1-10:
+// 10 of 10 with it, 0 of 10 (all time-outs) without it (with the searching gain of 1 of before;
+// the stairs course's gain of 3 keeps 10 of 10 with it).
+TEST(Climb, TheLevelingTakesStairsWithTreadsShorterThanTheTrunk) {
+  ASSERT_GT(TrialDefaultsFor("stairs").reflex.climb_legs.level_gain, 0.0);  // the course's default
+  ExpectOnlyWithIt("0.3", [](TrialParams& p) { p.reflex.climb_legs.level_gain = 0.0; });
+}
+
+// stairs with 0.20 m treads: the trunk's joint rests on the second nosing and the front feet hang
+// above their tread. With the stairs course's belly lift (control/belly_lift.h: every leg pushes
+// down while the belly is down and the hind feet stand) SARN gets on top; without it every trial
+// times out there. Measured in `experiment generalization`, seeds 1-10: 9 of 10 with it (seed 8
+// times out at 1.16 m), 0 of 10 without it (all time-outs).
+TEST(Climb, TheBellyLiftTakesStairsWithTwentyCentimetreTreads) {
+  ASSERT_GT(TrialDefaultsFor("stairs").belly.gain, 0.0);  // the course's default
+  ExpectOnlyWithIt("0.2", [](TrialParams& p) { p.belly.gain = 0.0; });
 }
 
 }  // namespace

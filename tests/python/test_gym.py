@@ -22,7 +22,7 @@ def test_episode_reward_render_and_truncation():
     env = gymnasium.make("sarnwalk/AmosFlat-v0", action_mode="modulation",
                          render_mode="rgb_array", duration=2.0)
     obs, info = env.reset(seed=3)
-    assert obs.shape == (36,) and env.observation_space.contains(obs)
+    assert obs.shape == (38,) and env.observation_space.contains(obs)
     total, steps, truncated, terminated = 0.0, 0, False, False
     while not (truncated or terminated):
         obs, reward, terminated, truncated, info = env.step(np.array([0.06, 1.0]))

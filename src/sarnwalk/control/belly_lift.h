@@ -21,7 +21,9 @@
 // It reads no forward model, so it acts the same way in the control condition. The lift is added to
 // the reflexes' CTr offsets before the network's motor neurons, like the posture offsets
 // reflex.stance_ctr; the neurons' own limits bound the sum. On by default on the stairs only
-// (sim/course_registry.cc): on the obstacle and on rough ground it did not pay.
+// (sim/course_registry.cc, k_b = 60 deg): on the obstacle and on rough ground it did not pay. With
+// the belly down in about 60 % of the ticks and the hind feet at about 0.6, b settles near 0.35
+// there, a push of about 20 deg.
 #include <algorithm>
 
 #include "sarnwalk/common/amos2.h"
@@ -37,7 +39,7 @@ struct BellyParams {
     v("gain", gain,
       {.unit = "deg",
        .lo = 0.0,
-       .hi = 60.0,
+       .hi = 90.0,
        .doc = "own addition: belly lift, CTr push of every leg (+ = down) while the trunk rests "
               "on the ground and the hind feet stand (0 = off)"});
     v("lowpass", lowpass,

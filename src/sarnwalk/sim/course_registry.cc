@@ -51,17 +51,18 @@ const std::vector<CourseEntry>& CourseRegistry() {
       // and middle legs found their lower ground only at the end of each stance. Chosen on the
       // tuning seeds 1000-1004 over the stairs families (49 of 55 against 45; with the rough
       // course's 45 / 60 deg limits too, the 0.10 m riser fell to 1 of 5; docs/reflexes.md).
-      // And the belly lift (control/belly_lift.h, 30 deg): on treads shorter than the trunk its
-      // joint rests on a nosing. Chosen on the tuning seeds 1000-1009 over the stairs families
-      // (107 of 110 against 97; at 20, 25, 30 and 40 deg the 0.20 m tread 1, 10, 8 and 9 of 10).
-      // Not on the obstacle, where it cost the 0.15 m obstacle (5 of 10 against 8), nor on rough
-      // ground (149 of 170 against 151; docs/reflexes.md, "Belly lift").
+      // And the belly lift (control/belly_lift.h, 60 deg): on treads shorter than the trunk its
+      // joint rests on a nosing. Chosen on the tuning seeds 1000-1019 over the stairs families
+      // (217 of 220; 30 and 40 deg 214 and 215; at the 0.20 m tread 16, 18, 17 and 20 of 20 with
+      // 30, 40, 50 and 60 deg). Not on the obstacle, where 30 deg cost the 0.15 m obstacle (5 of
+      // 10 against 8), nor on rough ground (149 of 170 against 151; docs/reflexes.md, "Belly
+      // lift").
       {"stairs",
        &MakeStairsCourse,
        {.gait = "wave",
         .backbone = "climb",
         .sets = {"heading.gain=5", "reflex.level_gain=200", "reflex.search_ctr_gain=3",
-                 "reflex.search_fti_gain=3", "belly.gain=30"}}},
+                 "reflex.search_fti_gain=3", "belly.gain=60"}}},
       // every kind of terrain in one run: the wave gait with the climb mode, the one fixed choice
       // that crossed it in 20 of 20 (docs/mixed.md measures each gait with each backbone mode).
       // No leveling: the mixed course's gaps are walked in climb mode too, and when the hind legs

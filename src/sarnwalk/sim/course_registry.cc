@@ -55,8 +55,8 @@ const std::vector<CourseEntry>& CourseRegistry() {
       // joint rests on a nosing. Chosen on the tuning seeds 1000-1019 over the stairs families
       // (217 of 220; 30 and 40 deg 214 and 215; at the 0.20 m tread 16, 18, 17 and 20 of 20 with
       // 30, 40, 50 and 60 deg). Not on the obstacle, where 30 deg cost the 0.15 m obstacle (5 of
-      // 10 against 8), nor on rough ground (149 of 170 against 151; docs/reflexes.md, "Belly
-      // lift").
+      // 10 against 8), nor on rough ground (30 deg 149 of 170 against 151, 60 deg 80 of 90
+      // against 85; docs/reflexes.md, "Belly lift").
       {"stairs",
        &MakeStairsCourse,
        {.gait = "wave",
